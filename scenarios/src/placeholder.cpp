@@ -1,0 +1,2 @@
+// placeholder until scenario_loader.cpp lands
+namespace inundate::scenarios {}

@@ -1,0 +1,34 @@
+include(GoogleTest)
+set(INUNDATE_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Fast unit tests (seconds), one executable per library so that each builds on its own.
+foreach(lib scenarios simulation geometry tools)
+  file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${lib}/*.cpp)
+  if(UNIT_SOURCES)
+    add_executable(unit_${lib} ${UNIT_SOURCES})
+    target_link_libraries(unit_${lib} PRIVATE inundate_${lib} GTest::gtest_main ${HDF5_C_LIBRARIES})
+    target_include_directories(unit_${lib} PRIVATE ${HDF5_C_INCLUDE_DIRS})
+    target_compile_definitions(unit_${lib} PRIVATE INUNDATE_TEST_DATA="${INUNDATE_TEST_DATA}"
+      INUNDATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(unit_${lib} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
+
+# Validation against reference data (minutes): each test prints its error and threshold.
+file(GLOB VALIDATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
+if(VALIDATION_SOURCES)
+  add_executable(validation_tests ${VALIDATION_SOURCES})
+  target_link_libraries(validation_tests PRIVATE inundate_tools GTest::gtest_main ${HDF5_C_LIBRARIES})
+  target_include_directories(validation_tests PRIVATE ${HDF5_C_INCLUDE_DIRS})
+  target_compile_definitions(validation_tests PRIVATE INUNDATE_TEST_DATA="${INUNDATE_TEST_DATA}"
+    INUNDATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
+endif()
+
+# The command end to end.
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(t ${CLI_TESTS})
+  get_filename_component(n ${t} NAME_WE)
+  add_test(NAME cli.${n} COMMAND bash ${t} $<TARGET_FILE:inundate> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${n} PROPERTIES LABELS cli TIMEOUT 900)
+endforeach()
