@@ -11,6 +11,8 @@ namespace inundate::scenarios {
 
 // Every problem with a scenario file or an override. what() is the full message, e.g.
 //   "dam.yaml:12:5: solver.cfl: 1.5 is out of range; allowed: 0 < cfl <= 1"
+// A problem with an override has line 0 and reads "--set solver.cfl: ..." (key() is the override's path);
+// one with the file as a whole (it cannot be read) has line 0, no key, and reads "dam.yaml: ...".
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(std::string file, int line, int column, std::string key, const std::string& message);
@@ -28,6 +30,8 @@ class ScenarioError : public std::runtime_error {
 
 // `--set path=value`: a dotted path to any scalar of the scenario, e.g. "solver.cfl=0.1",
 // "dx=0.01", "scene.tank.box.max.1=0.8" (sequence elements by index, scene nodes by name or index).
+// Children are selected right below their parent ("scene.site.tank.max.1"), and the type name before a
+// node's own keys may be left out ("scene.tank.max.1"). The full scheme is in scenarios/FORMAT.md.
 struct Override {
   std::string path;
   std::string value;

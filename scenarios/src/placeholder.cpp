@@ -1,2 +1,0 @@
-// placeholder until scenario_loader.cpp lands
-namespace inundate::scenarios {}

@@ -1,0 +1,261 @@
+#include "settings_sections.hpp"
+
+#include "scene_reader.hpp"
+#include "validation.hpp"
+
+namespace inundate::scenarios {
+
+namespace {
+
+Choices<KernelType> kernels() {
+  return {{"wendland_c2", KernelType::WendlandC2}, {"cubic_spline", KernelType::CubicSpline}};
+}
+
+Choices<GaugeType> gauge_types() {
+  return {{"front", GaugeType::Front}, {"water_level", GaugeType::WaterLevel}, {"pressure", GaugeType::Pressure}};
+}
+
+Choices<int> axes() { return {{"x", 0}, {"y", 1}, {"z", 2}}; }
+
+std::vector<double> three_zeros(int) { return {0.0, 0.0, 0.0}; }
+
+Field<Scenario> scenario_name_field() {
+  Field<Scenario> field = string_field("name", &Scenario::name, Need::Required);
+  field.shape.expected = "a non-empty string";
+  field.read = [](const Value& value, Scenario& scenario) {
+    scenario.name = read_string(value);
+    if (scenario.name.empty()) value.fail("the name is empty; expected a non-empty string");
+  };
+  return field;
+}
+
+Field<Scenario> dimension_field() {
+  Field<Scenario> field;
+  field.shape = {"dimension", Shape::Scalar, true, "2 or 3"};
+  field.read = [](const Value& value, Scenario& scenario) { scenario.dimension = read_dimension(value); };
+  field.write = [](YAML::Emitter& out, const Scenario& scenario, int) { emit_integer(out, scenario.dimension); };
+  return field;
+}
+
+Field<Scenario> scene_field() {
+  Field<Scenario> field;
+  field.shape = {"scene", Shape::NodeList, true, "a list of scene nodes"};
+  field.read = [](const Value& value, Scenario& scenario) { scenario.scene = read_scene(value); };
+  field.write = [](YAML::Emitter& out, const Scenario& scenario, int dimension) {
+    write_nodes(out, scenario.scene, dimension);
+  };
+  return field;
+}
+
+void check_unique_gauge_names(const Value& gauge, const std::vector<GaugeSpec>& earlier, const std::string& name) {
+  for (const GaugeSpec& other : earlier) {
+    if (other.name != name) continue;
+    const Value name_value(lookup(gauge.node(), "name"), gauge.child_path("name"), gauge.where(), gauge.context());
+    name_value.fail("duplicate gauge name '" + name + "' (also on line " + std::to_string(other.source_line) +
+                    "); expected unique gauge names");
+  }
+}
+
+std::vector<GaugeSpec> read_gauges(const Value& list) {
+  if (list.is_null()) return {};
+  if (!list.is_list()) list.fail("expected a list of gauges (maps with name, type, position), got " + list.describe());
+  std::vector<GaugeSpec> gauges;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Value gauge(list.node()[i], list.child_path(path_label(list.node()[i], i)), list.where(), list.context());
+    if (!gauge.is_map()) gauge.fail("expected a gauge (a map with name, type, position), got " + gauge.describe());
+    GaugeSpec spec;
+    gauge_section().read(MapView(gauge, gauge_section().schema().names(), "in gauge " + gauge.path()), spec);
+    spec.source_line = gauge.line();
+    check_unique_gauge_names(gauge, gauges, spec.name);
+    gauges.push_back(spec);
+  }
+  return gauges;
+}
+
+void write_gauges(YAML::Emitter& out, const std::vector<GaugeSpec>& gauges, int dimension) {
+  if (gauges.empty()) out << YAML::Flow;  // "gauges: []" rather than "[]" on a line of its own
+  out << YAML::BeginSeq;
+  for (const GaugeSpec& gauge : gauges) {
+    out << YAML::BeginMap;
+    gauge_section().write(out, gauge, dimension);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+Field<OutputSettings> gauges_field() {
+  Field<OutputSettings> field;
+  field.shape = {"gauges", Shape::NamedList, false, "a list of gauges", &gauge_section().schema()};
+  field.read = [](const Value& value, OutputSettings& outputs) { outputs.gauges = read_gauges(value); };
+  field.write = [](YAML::Emitter& out, const OutputSettings& outputs, int dimension) {
+    write_gauges(out, outputs.gauges, dimension);
+  };
+  return field;
+}
+
+Field<GaugeSpec> direction_field() {
+  Field<GaugeSpec> field;
+  field.shape = {"direction", Shape::Scalar, false, "+1 or -1"};
+  field.read = [](const Value& value, GaugeSpec& gauge) {
+    gauge.direction = read_number(value);
+    if (gauge.direction != 1.0 && gauge.direction != -1.0) {
+      value.fail(value.scalar() + " is not a direction; expected +1 (largest coordinate) or -1 (smallest)");
+    }
+  };
+  field.write = [](YAML::Emitter& out, const GaugeSpec& gauge, int) { emit_number(out, gauge.direction); };
+  return field;
+}
+
+void check_gauge_axis(const MapView& map, const GaugeSpec& gauge) {
+  if (gauge.axis < map.value().dimension()) return;
+  map.find("axis")->fail("axis z does not exist in 2D; expected x or y");
+}
+
+// In 2D a rotation is the angle about z: one number, or three with the x and y angles 0.
+Vec read_rotation(const Value& value) {
+  if (value.dimension() == 3) return read_vector(value, 3, "degrees about x, y and z");
+  if (value.is_scalar()) return Vec{0, 0, read_number(value)};
+  if (!value.is_list() || value.size() != 3) {
+    value.fail("expected a single number (degrees about z) or a list of 3 numbers with x and y 0, got " +
+               value.describe());
+  }
+  const Vec rotation = read_vector(value, 3);
+  for (std::size_t axis = 0; axis < 2; ++axis) {
+    if (rotation[axis] != 0.0) {
+      value.element(axis).fail("a 2D scenario can only rotate about z; expected 0 here (or a single number, the "
+                               "angle about z)");
+    }
+  }
+  return rotation;
+}
+
+void write_rotation(YAML::Emitter& out, const Vec& rotation, int dimension) {
+  if (dimension == 2 && rotation[0] == 0.0 && rotation[1] == 0.0) {
+    emit_number(out, rotation[2]);
+  } else {
+    emit_vector(out, rotation, 3);
+  }
+}
+
+Field<Transform> rotation_field() {
+  Field<Transform> field;
+  field.shape.name = "rotation";
+  field.shape.shape = Shape::ScalarOrVector;
+  field.shape.expected = "degrees about x, y, z (a list of 3), or in 2D one number about z";
+  field.shape.default_vector = three_zeros;
+  field.read = [](const Value& value, Transform& transform) { transform.rotation_deg = read_rotation(value); };
+  field.write = [](YAML::Emitter& out, const Transform& transform, int dimension) {
+    write_rotation(out, transform.rotation_deg, dimension);
+  };
+  return field;
+}
+
+void check_initial_time_step(const MapView& map, const SolverSettings& solver) {
+  if (solver.dt_initial <= solver.dt_max) return;
+  map.find("dt_initial")
+      ->fail("dt_initial (" + format_number(solver.dt_initial) + ") is larger than dt_max (" +
+             format_number(solver.dt_max) + "); expected 0 <= dt_initial <= dt_max");
+}
+
+void check_scenario(const MapView& map, const Scenario& scenario) { check_dx_fits_domain(map, scenario); }
+
+}  // namespace
+
+std::vector<double> default_gravity(int dimension) {
+  if (dimension == 3) return {0.0, 0.0, -9.81};
+  return {0.0, -9.81};
+}
+
+int read_dimension(const Value& value) {
+  const int dimension = read_integer(value, Range::any(), "dimension");
+  if (dimension != 2 && dimension != 3) value.fail(value.scalar() + " is not allowed; expected dimension 2 or 3");
+  return dimension;
+}
+
+const Section<Scenario>& scenario_section() {
+  static const Section<Scenario> section(
+      "at the top level",
+      {
+          scenario_name_field(),
+          dimension_field(),
+          number_field("dx", &Scenario::dx, Range::positive(), Need::Required),
+          number_field("duration", &Scenario::duration, Range::positive(), Need::Required),
+          vector_field("gravity", &Scenario::gravity, default_gravity),
+          section_field("fluid", &Scenario::fluid, fluid_section()),
+          section_field("solver", &Scenario::solver, solver_section()),
+          section_field("outputs", &Scenario::outputs, outputs_section()),
+          scene_field(),
+      },
+      check_scenario);
+  return section;
+}
+
+const Section<FluidSettings>& fluid_section() {
+  static const Section<FluidSettings> section(
+      "in fluid", {
+                      number_field("density", &FluidSettings::density, Range::positive()),
+                      number_field("kinematic_viscosity", &FluidSettings::kinematic_viscosity, Range::non_negative()),
+                  });
+  return section;
+}
+
+const Section<SolverSettings>& solver_section() {
+  using S = SolverSettings;
+  static const Section<S> section(
+      "in solver",
+      {
+          choice_field("kernel", &S::kernel, kernels()),
+          number_field("h_over_dx", &S::h_over_dx, Range::closed(1, 2)),
+          number_field("cfl", &S::cfl, Range::open_closed(0, 1)),
+          number_field("alpha", &S::alpha, Range::closed(0, 1)),
+          number_field("free_surface_beta", &S::free_surface_beta, Range::open(0, 1)),
+          number_field("ppe_tolerance", &S::ppe_tolerance, Range::positive()),
+          integer_field("ppe_max_iterations", &S::ppe_max_iterations, Range::at_least(1)),
+          bool_field("shifting", &S::shifting),
+          number_field("shifting_coefficient", &S::shifting_coefficient, Range::non_negative()),
+          bool_field("smagorinsky", &S::smagorinsky),
+          number_field("smagorinsky_cs", &S::smagorinsky_cs, Range::non_negative()),
+          bool_field("kernel_gradient_correction", &S::kernel_gradient_correction),
+          number_field("dt_max", &S::dt_max, Range::positive()),
+          number_field("dt_initial", &S::dt_initial, Range::non_negative()),
+          integer_field("reorder_interval", &S::reorder_interval, Range::at_least(1)),
+      },
+      check_initial_time_step);
+  return section;
+}
+
+const Section<OutputSettings>& outputs_section() {
+  using O = OutputSettings;
+  static const Section<O> section(
+      "in outputs", {
+                        number_field("snapshot_interval", &O::snapshot_interval, Range::non_negative()),
+                        integer_field("checkpoint_interval", &O::checkpoint_interval, Range::non_negative()),
+                        number_field("gauge_interval", &O::gauge_interval, Range::non_negative()),
+                        gauges_field(),
+                    });
+  return section;
+}
+
+const Section<GaugeSpec>& gauge_section() {
+  static const Section<GaugeSpec> section("in a gauge",
+                                          {
+                                              name_field("name", &GaugeSpec::name, Need::Required),
+                                              choice_field("type", &GaugeSpec::type, gauge_types(), Need::Required),
+                                              vector_field("position", &GaugeSpec::position, zeros, Need::Required),
+                                              choice_field("axis", &GaugeSpec::axis, axes()),
+                                              direction_field(),
+                                          },
+                                          check_gauge_axis);
+  return section;
+}
+
+const Section<Transform>& transform_section() {
+  static const Section<Transform> section("in transform",
+                                          {
+                                              vector_field("translation", &Transform::translation, zeros),
+                                              rotation_field(),
+                                          });
+  return section;
+}
+
+}  // namespace inundate::scenarios

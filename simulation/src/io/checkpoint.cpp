@@ -1,0 +1,146 @@
+#include "inundate/simulation/io/checkpoint.hpp"
+
+#include <system_error>
+
+#include "atomic_file.hpp"
+#include "h5_util.hpp"
+#include "particle_fields.hpp"
+
+namespace inundate::sim::io {
+
+using namespace detail;
+
+namespace {
+
+H5Handle create_group(hid_t loc, const char* name, const std::string& file, const std::string& where) {
+  return check_group(H5Gcreate2(loc, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), file, "creating " + where);
+}
+
+H5Handle open_group(hid_t loc, const char* name, const std::string& file, const std::string& where) {
+  if (!has_link(loc, name)) refuse(file, "missing group " + where);
+  return check_group(H5Gopen2(loc, name, H5P_DEFAULT), file, "opening " + where);
+}
+
+void write_state(hid_t root, const RunState& s, const std::string& file) {
+  H5Handle state = create_group(root, "state", file, "/state");
+  write_attribute<double>(state.get(), "time", s.time, file, "/state");
+  write_attribute<std::int64_t>(state.get(), "step", s.step, file, "/state");
+  write_attribute<double>(state.get(), "dt", s.dt, file, "/state");
+  write_attribute<std::int64_t>(state.get(), "snapshot_count", s.snapshot_count, file, "/state");
+  write_attribute<double>(state.get(), "next_snapshot_time", s.next_snapshot_time, file, "/state");
+
+  const std::string sp = "/state/statistics";
+  const RunStatistics& st = s.stats;
+  H5Handle stats = create_group(state.get(), "statistics", file, sp);
+  write_attribute<std::int64_t>(stats.get(), "steps", st.steps, file, sp);
+  write_attribute<std::int64_t>(stats.get(), "ppe_iterations_total", st.ppe_iterations_total, file, sp);
+  write_attribute<std::int64_t>(stats.get(), "ppe_iterations_max", st.ppe_iterations_max, file, sp);
+  write_attribute<double>(stats.get(), "ppe_residual_max", st.ppe_residual_max, file, sp);
+  write_attribute<double>(stats.get(), "dt_min", st.dt_min, file, sp);
+  write_attribute<double>(stats.get(), "dt_max", st.dt_max, file, sp);
+  write_attribute<double>(stats.get(), "volume_error_max", st.volume_error_max, file, sp);
+  write_attribute<double>(stats.get(), "volume_error_last", st.volume_error_last, file, sp);
+
+  const std::string tp = "/state/statistics/times";
+  const PhaseTimes& t = st.times;
+  H5Handle times = create_group(stats.get(), "times", file, tp);
+  write_attribute<double>(times.get(), "neighbours", t.neighbours, file, tp);
+  write_attribute<double>(times.get(), "ppe_assembly", t.ppe_assembly, file, tp);
+  write_attribute<double>(times.get(), "ppe_solve", t.ppe_solve, file, tp);
+  write_attribute<double>(times.get(), "other", t.other, file, tp);
+  write_attribute<double>(times.get(), "output", t.output, file, tp);
+}
+
+RunState read_state(hid_t root, const std::string& file) {
+  RunState s;
+  H5Handle state = open_group(root, "state", file, "/state");
+  s.time = read_attribute<double>(state.get(), "time", file, "/state");
+  s.step = read_attribute<std::int64_t>(state.get(), "step", file, "/state");
+  s.dt = read_attribute<double>(state.get(), "dt", file, "/state");
+  s.snapshot_count = read_attribute<std::int64_t>(state.get(), "snapshot_count", file, "/state");
+  s.next_snapshot_time = read_attribute<double>(state.get(), "next_snapshot_time", file, "/state");
+
+  const std::string sp = "/state/statistics";
+  RunStatistics& st = s.stats;
+  H5Handle stats = open_group(state.get(), "statistics", file, sp);
+  st.steps = read_attribute<std::int64_t>(stats.get(), "steps", file, sp);
+  st.ppe_iterations_total = read_attribute<std::int64_t>(stats.get(), "ppe_iterations_total", file, sp);
+  st.ppe_iterations_max = read_attribute<std::int64_t>(stats.get(), "ppe_iterations_max", file, sp);
+  st.ppe_residual_max = read_attribute<double>(stats.get(), "ppe_residual_max", file, sp);
+  st.dt_min = read_attribute<double>(stats.get(), "dt_min", file, sp);
+  st.dt_max = read_attribute<double>(stats.get(), "dt_max", file, sp);
+  st.volume_error_max = read_attribute<double>(stats.get(), "volume_error_max", file, sp);
+  st.volume_error_last = read_attribute<double>(stats.get(), "volume_error_last", file, sp);
+
+  const std::string tp = "/state/statistics/times";
+  PhaseTimes& t = st.times;
+  H5Handle times = open_group(stats.get(), "times", file, tp);
+  t.neighbours = read_attribute<double>(times.get(), "neighbours", file, tp);
+  t.ppe_assembly = read_attribute<double>(times.get(), "ppe_assembly", file, tp);
+  t.ppe_solve = read_attribute<double>(times.get(), "ppe_solve", file, tp);
+  t.other = read_attribute<double>(times.get(), "other", file, tp);
+  t.output = read_attribute<double>(times.get(), "output", file, tp);
+  return s;
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const Particles& p, const RunState& s,
+                      const std::string& scenario_hash) {
+  const std::string file = path.string();
+  const std::filesystem::path tmp = temp_path_for(path);
+  const std::string tmp_file = tmp.string();
+  QuietErrors quiet;
+  try {
+    H5Handle f = check_file(H5Fcreate(tmp_file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), tmp_file,
+                            "creating");
+    write_string_attribute(f.get(), "format", kCheckpointFormat, tmp_file, "/");
+    write_attribute<std::int32_t>(f.get(), "dimension", p.dimension, tmp_file, "/");
+    write_attribute<std::int64_t>(f.get(), "particle_count", static_cast<std::int64_t>(p.size()), tmp_file, "/");
+    write_string_attribute(f.get(), "scenario_hash", scenario_hash, tmp_file, "/");
+    {
+      H5Handle particles = create_group(f.get(), "particles", tmp_file, "/particles");
+      write_particle_fields(particles.get(), "/particles", p, kAllFields, tmp_file);
+    }
+    write_state(f.get(), s, tmp_file);
+    check(f.close(), tmp_file, "closing");
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
+  commit_file(tmp, path, true);
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  QuietErrors quiet;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) refuse(file, "checkpoint not found");
+  if (H5Fis_hdf5(file.c_str()) <= 0) refuse(file, "is not an HDF5 file, so not a checkpoint");
+  H5Handle f = check_file(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), file, "opening");
+
+  if (!has_attribute(f.get(), "format")) refuse(file, "has no format attribute; not an inundate checkpoint");
+  const std::string format = read_string_attribute(f.get(), "format", file, "/");
+  if (format != kCheckpointFormat)
+    refuse(file, "has format \"" + format + "\", expected \"" + kCheckpointFormat +
+                     "\"; refusing to resume from it");
+
+  Checkpoint c;
+  c.scenario_hash = read_string_attribute(f.get(), "scenario_hash", file, "/");
+  const std::int32_t dimension = read_attribute<std::int32_t>(f.get(), "dimension", file, "/");
+  if (dimension != 2 && dimension != 3)
+    refuse(file, "dimension " + std::to_string(dimension) + " is neither 2 nor 3");
+  const std::int64_t count = read_attribute<std::int64_t>(f.get(), "particle_count", file, "/");
+  if (count < 0) refuse(file, "particle_count " + std::to_string(count) + " is negative");
+  {
+    H5Handle particles = open_group(f.get(), "particles", file, "/particles");
+    read_particle_fields(particles.get(), "/particles", static_cast<std::size_t>(count), c.particles, file);
+  }
+  c.particles.dimension = dimension;
+  c.state = read_state(f.get(), file);
+  check(f.close(), file, "closing");
+  return c;
+}
+
+}  // namespace inundate::sim::io

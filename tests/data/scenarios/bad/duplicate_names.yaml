@@ -1,0 +1,13 @@
+name: twins
+dimension: 2
+dx: 0.01
+duration: 1
+scene:
+  - type: water
+    name: pool
+    min: [0, 0]
+    max: [1, 1]
+  - type: box
+    name: pool
+    min: [2, 0]
+    max: [3, 1]

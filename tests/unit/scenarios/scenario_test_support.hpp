@@ -1,0 +1,128 @@
+#pragma once
+// Helpers shared by the scenario loader tests.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "inundate/scenarios/scenario_loader.hpp"
+
+namespace inundate::scenarios::testing {
+
+inline std::string scenario_data(const std::string& relative) {
+  return std::string(INUNDATE_TEST_DATA) + "/scenarios/" + relative;
+}
+
+// The ScenarioError that `action` throws, or nullopt if it throws none.
+inline std::optional<ScenarioError> error_from(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const ScenarioError& error) {
+    return error;
+  }
+  return std::nullopt;
+}
+
+inline std::optional<ScenarioError> parse_error(const std::string& text, const std::vector<Override>& overrides = {}) {
+  return error_from([&] { parse_scenario(text, "test.yaml", overrides); });
+}
+
+// A valid 2D scenario with `extra` (whole lines) inserted before the scene, which starts on line 5 + the
+// number of lines in `extra`.
+inline std::string minimal_2d(const std::string& extra = "") {
+  return "name: minimal\n"
+         "dimension: 2\n"
+         "dx: 0.01\n"
+         "duration: 1\n" +
+         extra +
+         "scene:\n"
+         "  - {type: water, name: pool, min: [0, 0], max: [1, 0.5]}\n";
+}
+
+// A 2D scenario header (4 lines) followed by `scene`, which starts on line 5.
+inline std::string with_scene_2d(const std::string& scene) {
+  return "name: nodes\n"
+         "dimension: 2\n"
+         "dx: 0.01\n"
+         "duration: 1\n" +
+         scene;
+}
+
+inline void expect_same_vec(const Vec& a, const Vec& b, const std::string& what) {
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(a[i], b[i]) << what << "[" << i << "]";
+}
+
+// Equality of everything a scenario means; source lines (positions in a file) are left out.
+inline void expect_same_node(const SceneNode& a, const SceneNode& b) {
+  SCOPED_TRACE("node " + a.name);
+  EXPECT_EQ(a.type, b.type);
+  EXPECT_EQ(a.name, b.name);
+  expect_same_vec(a.transform.translation, b.transform.translation, "translation");
+  expect_same_vec(a.transform.rotation_deg, b.transform.rotation_deg, "rotation");
+  switch (a.type) {
+    case NodeType::Box:
+      expect_same_vec(a.box.min, b.box.min, "box.min");
+      expect_same_vec(a.box.max, b.box.max, "box.max");
+      EXPECT_EQ(a.box.hollow, b.box.hollow);
+      EXPECT_EQ(a.box.open_faces, b.box.open_faces);
+      break;
+    case NodeType::Polygon:
+      EXPECT_EQ(a.polygon.vertices, b.polygon.vertices);
+      break;
+    case NodeType::Water:
+      expect_same_vec(a.water.min, b.water.min, "water.min");
+      expect_same_vec(a.water.max, b.water.max, "water.max");
+      expect_same_vec(a.water.velocity, b.water.velocity, "water.velocity");
+      break;
+    case NodeType::Group:
+      break;
+  }
+  ASSERT_EQ(a.children.size(), b.children.size());
+  for (std::size_t i = 0; i < a.children.size(); ++i) expect_same_node(a.children[i], b.children[i]);
+}
+
+inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.source_file, b.source_file);
+  EXPECT_EQ(a.dimension, b.dimension);
+  EXPECT_EQ(a.dx, b.dx);
+  EXPECT_EQ(a.duration, b.duration);
+  expect_same_vec(a.gravity, b.gravity, "gravity");
+  EXPECT_EQ(a.fluid.density, b.fluid.density);
+  EXPECT_EQ(a.fluid.kinematic_viscosity, b.fluid.kinematic_viscosity);
+  const SolverSettings& s = a.solver;
+  const SolverSettings& t = b.solver;
+  EXPECT_EQ(s.kernel, t.kernel);
+  EXPECT_EQ(s.h_over_dx, t.h_over_dx);
+  EXPECT_EQ(s.cfl, t.cfl);
+  EXPECT_EQ(s.alpha, t.alpha);
+  EXPECT_EQ(s.free_surface_beta, t.free_surface_beta);
+  EXPECT_EQ(s.ppe_tolerance, t.ppe_tolerance);
+  EXPECT_EQ(s.ppe_max_iterations, t.ppe_max_iterations);
+  EXPECT_EQ(s.shifting, t.shifting);
+  EXPECT_EQ(s.shifting_coefficient, t.shifting_coefficient);
+  EXPECT_EQ(s.smagorinsky, t.smagorinsky);
+  EXPECT_EQ(s.smagorinsky_cs, t.smagorinsky_cs);
+  EXPECT_EQ(s.kernel_gradient_correction, t.kernel_gradient_correction);
+  EXPECT_EQ(s.dt_max, t.dt_max);
+  EXPECT_EQ(s.dt_initial, t.dt_initial);
+  EXPECT_EQ(s.reorder_interval, t.reorder_interval);
+  EXPECT_EQ(a.outputs.snapshot_interval, b.outputs.snapshot_interval);
+  EXPECT_EQ(a.outputs.checkpoint_interval, b.outputs.checkpoint_interval);
+  EXPECT_EQ(a.outputs.gauge_interval, b.outputs.gauge_interval);
+  ASSERT_EQ(a.outputs.gauges.size(), b.outputs.gauges.size());
+  for (std::size_t i = 0; i < a.outputs.gauges.size(); ++i) {
+    const GaugeSpec& g = a.outputs.gauges[i];
+    const GaugeSpec& h = b.outputs.gauges[i];
+    EXPECT_EQ(g.name, h.name);
+    EXPECT_EQ(g.type, h.type);
+    expect_same_vec(g.position, h.position, "gauge position");
+    EXPECT_EQ(g.axis, h.axis);
+    EXPECT_EQ(g.direction, h.direction);
+  }
+  ASSERT_EQ(a.scene.size(), b.scene.size());
+  for (std::size_t i = 0; i < a.scene.size(); ++i) expect_same_node(a.scene[i], b.scene[i]);
+}
+
+}  // namespace inundate::scenarios::testing
