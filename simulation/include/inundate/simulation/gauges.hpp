@@ -1,0 +1,42 @@
+#pragma once
+// Gauges sampled from the particles during a run: front position, water level, point pressure.
+#include <string>
+#include <vector>
+
+#include "inundate/simulation/kernels.hpp"
+#include "inundate/simulation/neighbours.hpp"
+#include "inundate/simulation/particles.hpp"
+
+namespace inundate::sim {
+
+enum class GaugeKind { Front, WaterLevel, Pressure };
+
+struct GaugeDefinition {
+  std::string name;
+  GaugeKind kind = GaugeKind::Pressure;
+  Vec3 position;           // pressure: the point; water_level: the horizontal location; front: the origin
+  int axis = 0;            // front only
+  double direction = 1.0;  // front only: +1 leading edge towards +axis, −1 towards −axis
+};
+
+class GaugeSampler {
+ public:
+  GaugeSampler(std::vector<GaugeDefinition> gauges, const Kernel& kernel, double dx);
+
+  const std::vector<GaugeDefinition>& gauges() const { return gauges_; }
+
+  // One value per gauge (NaN where it has nothing to measure, e.g. no water at a water-level gauge).
+  //  front: max over "connected" fluid particles of direction·(x_i − origin)[axis], plus Δx/2; a particle is
+  //    connected when it has at least two fluid neighbours, which ignores isolated splash particles;
+  //  water_level: highest connected fluid particle within h (horizontally) of the gauge, plus Δx/2;
+  //  pressure: Shepard average Σ p_j W_j / Σ W_j over fluid and wall particles around the point.
+  // `list` is the neighbour list of the current positions or of the previous step's.
+  std::vector<double> sample(const Particles& p, const NeighbourList& list) const;
+
+ private:
+  std::vector<GaugeDefinition> gauges_;
+  Kernel kernel_;
+  double dx_;
+};
+
+}  // namespace inundate::sim

@@ -1,0 +1,41 @@
+#pragma once
+// Settings of the stabilized ISPH solver (Asai, Aly, Sonoda & Sakai 2012), in the solver's own terms.
+#include "inundate/simulation/kernels.hpp"
+#include "inundate/simulation/vec3.hpp"
+
+namespace inundate::sim {
+
+struct IsphConfig {
+  int dimension = 2;
+  double dx = 0.0;          // initial particle spacing
+  double h = 0.0;           // smoothing length
+  KernelType kernel = KernelType::WendlandC2;
+  double density = 1000.0;  // ρ0
+  double viscosity = 1e-6;  // ν
+  Vec3 gravity{0, -9.81, 0};
+
+  double cfl = 0.2;
+  double alpha = 0.01;   // PPE source blend (density-invariance weight)
+  double beta = 0.97;    // free surface when n_i < β n0
+  double ppe_tolerance = 1e-8;
+  int ppe_max_iterations = 1000;
+
+  bool shifting = true;
+  double shifting_coefficient = 0.2;
+  bool smagorinsky = false;
+  double smagorinsky_cs = 0.12;
+  bool kernel_gradient_correction = false;
+
+  double dt_max = 1e-2;
+  // Speed scale for the CFL limit while the flow is still slow: Δt ≤ cfl·h / max(|u|max, u_ref). With the
+  // small α of the blended PPE source, a still tank with a long Δt drifts into its walls; √(2 g H) of the
+  // initial water column is the speed any free-surface flow of that depth can reach.
+  double reference_speed = 0.0;
+  int reorder_interval = 20;
+
+  // A particle outside this box is a failure (it left the computational domain).
+  Vec3 domain_min{-1e30, -1e30, -1e30};
+  Vec3 domain_max{1e30, 1e30, 1e30};
+};
+
+}  // namespace inundate::sim

@@ -1,0 +1,80 @@
+#pragma once
+// One step of stabilized ISPH: predictor (viscosity, gravity) → PPE with the blended source →
+// corrector → particle shifting. Asai, Aly, Sonoda & Sakai (2012), J. Appl. Math. 2012:139583.
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "inundate/simulation/isph/config.hpp"
+#include "inundate/simulation/kernels.hpp"
+#include "inundate/simulation/neighbours.hpp"
+#include "inundate/simulation/particles.hpp"
+#include "inundate/simulation/pressure_solver.hpp"
+#include "inundate/simulation/run_state.hpp"
+
+namespace inundate::sim {
+
+struct StepReport {
+  double dt = 0.0;
+  int ppe_iterations = 0;
+  double ppe_residual = 0.0;
+  std::int64_t ppe_unknowns = 0;
+  std::int64_t free_surface = 0;    // fluid particles flagged free surface
+  double volume_error = 0.0;        // max |n_i/n0 - 1| over interior fluid particles
+  double max_speed = 0.0;           // fluid, after the step
+};
+
+// A step that cannot be completed. The solver leaves the particles as they were before the step.
+class SimulationFailure : public std::runtime_error {
+ public:
+  SimulationFailure(const std::string& message, std::vector<std::size_t> offending)
+      : std::runtime_error(message), offending_(std::move(offending)) {}
+  const std::vector<std::size_t>& offending() const { return offending_; }
+
+ private:
+  std::vector<std::size_t> offending_;
+};
+
+class IsphSolver {
+ public:
+  explicit IsphSolver(IsphConfig config, std::unique_ptr<PressureSolver> pressure_solver = nullptr);
+  ~IsphSolver();
+
+  const IsphConfig& config() const { return config_; }
+  const Kernel& kernel() const { return kernel_; }
+  double reference_number_density() const { return n0_; }
+
+  // Δt from the CFL, viscous and body-force limits (METHODS.md, "Time step"), capped by dt_max.
+  double stable_time_step(const Particles& p) const;
+
+  // Advances the particles by dt. `step_index` decides when particles are reordered by cell.
+  // Throws SimulationFailure (particles unchanged) on NaN/Inf, a particle leaving the domain or a
+  // PPE that does not converge. Phase times are added to `times`.
+  StepReport step(Particles& p, double dt, std::int64_t step_index, PhaseTimes& times);
+
+  // Neighbour list of the particle positions at the start of the last step (for gauges).
+  const NeighbourList& neighbours() const { return list_; }
+  // Fluid particles flagged free surface in the last step (1/0 per particle).
+  const std::vector<std::uint8_t>& free_surface() const { return surface_; }
+
+ private:
+  IsphConfig config_;
+  Kernel kernel_;
+  double n0_;
+  std::unique_ptr<PressureSolver> pressure_solver_;
+  NeighbourList list_;
+  // work arrays, reused between steps
+  std::vector<double> number_density_;
+  std::vector<std::uint8_t> surface_;
+  std::vector<Vec3> u_star_;
+  std::vector<double> divergence_;
+  std::vector<std::int32_t> unknown_;
+  std::vector<double> solution_;
+  std::vector<Vec3> grad_p_;
+  std::vector<double> eddy_viscosity_;
+  PoissonSystem system_;
+};
+
+}  // namespace inundate::sim

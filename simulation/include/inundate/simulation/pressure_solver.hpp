@@ -1,0 +1,39 @@
+#pragma once
+// The pressure solve behind one small interface, so that a distributed backend (PETSc/hypre) can
+// replace the shared-memory one: assemble a PoissonSystem, solve it warm-started from the last pressure.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace inundate::sim {
+
+// A square sparse system A x = b in compressed rows (column indices sorted within a row).
+struct PoissonSystem {
+  std::vector<std::int32_t> row_start;  // size rows+1 (32-bit: Eigen maps it directly)
+  std::vector<std::int32_t> column;
+  std::vector<double> value;
+  std::vector<double> rhs;
+  std::int64_t rows() const { return static_cast<std::int64_t>(rhs.size()); }
+  std::int64_t nonzeros() const { return static_cast<std::int64_t>(column.size()); }
+};
+
+struct SolveResult {
+  int iterations = 0;
+  double relative_residual = 0.0;  // |b - A x| / |b|
+  bool converged = false;
+};
+
+class PressureSolver {
+ public:
+  virtual ~PressureSolver() = default;
+  // `x` holds the initial guess (warm start) on entry and the solution on exit.
+  virtual SolveResult solve(const PoissonSystem& system, std::vector<double>& x, double tolerance,
+                            int max_iterations) = 0;
+  virtual std::string name() const = 0;
+};
+
+enum class PressureSolverType { BiCGStabJacobi, BiCGStabIlu };
+std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverType type);
+
+}  // namespace inundate::sim

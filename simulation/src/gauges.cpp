@@ -1,0 +1,83 @@
+#include "inundate/simulation/gauges.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace inundate::sim {
+
+GaugeSampler::GaugeSampler(std::vector<GaugeDefinition> gauges, const Kernel& kernel, double dx)
+    : gauges_(std::move(gauges)), kernel_(kernel), dx_(dx) {}
+
+std::vector<double> GaugeSampler::sample(const Particles& p, const NeighbourList& list) const {
+  const auto N = static_cast<std::int64_t>(p.size());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> out(gauges_.size(), nan);
+  if (gauges_.empty()) return out;
+  const double support = kernel_.support();
+  const int vertical = p.dimension - 1;
+
+  // Connected fluid particles: at least two fluid neighbours within the support.
+  std::vector<std::uint8_t> connected(p.size(), 0);
+  bool need_connected = false;
+  for (const auto& g : gauges_) need_connected = need_connected || g.kind != GaugeKind::Pressure;
+  if (need_connected) {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < N; ++i) {
+      if (p.kind[i] != Kind::Fluid) continue;
+      int count = 0;
+      for (std::int64_t q = list.begin(i); q < list.end(i) && count < 2; ++q) {
+        const auto j = list.index[q];
+        if (p.kind[j] == Kind::Fluid && norm(p.position[i] - p.position[j]) < support) ++count;
+      }
+      connected[i] = count >= 2;
+    }
+  }
+
+  for (std::size_t g = 0; g < gauges_.size(); ++g) {
+    const GaugeDefinition& def = gauges_[g];
+    switch (def.kind) {
+      case GaugeKind::Front: {
+        double best = -std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) reduction(max : best)
+        for (std::int64_t i = 0; i < N; ++i)
+          if (connected[i]) best = std::max(best, def.direction * (p.position[i][def.axis] - def.position[def.axis]));
+        if (std::isfinite(best)) out[g] = best + 0.5 * dx_;
+        break;
+      }
+      case GaugeKind::WaterLevel: {
+        double top = -std::numeric_limits<double>::infinity();
+        const double h = kernel_.h();
+#pragma omp parallel for schedule(static) reduction(max : top)
+        for (std::int64_t i = 0; i < N; ++i) {
+          if (!connected[i]) continue;
+          double d2 = 0.0;
+          for (int a = 0; a < vertical; ++a) {
+            const double d = p.position[i][a] - def.position[a];
+            d2 += d * d;
+          }
+          if (d2 <= h * h) top = std::max(top, p.position[i][vertical]);
+        }
+        if (std::isfinite(top)) out[g] = top + 0.5 * dx_;
+        break;
+      }
+      case GaugeKind::Pressure: {
+        double sw = 0.0, spw = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : sw, spw)
+        for (std::int64_t i = 0; i < N; ++i) {
+          const Kind k = p.kind[i];
+          if (k != Kind::Fluid && k != Kind::Wall) continue;
+          const double r = norm(p.position[i] - def.position);
+          if (r >= support) continue;
+          const double w = kernel_.value(r);
+          sw += w;
+          spw += w * p.pressure[i];
+        }
+        if (sw > 0.0) out[g] = spw / sw;
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace inundate::sim

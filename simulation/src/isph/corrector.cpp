@@ -1,0 +1,34 @@
+#include "steps.hpp"
+
+namespace inundate::sim::isph {
+
+void pressure_gradient(const Particles& p, const std::vector<double>& pressure, const std::vector<Mat3>& L,
+                       const std::vector<std::uint8_t>& surface, bool corrected_interior, const StepContext& c,
+                       std::vector<Vec3>& grad) {
+  const auto N = static_cast<std::int64_t>(p.size());
+  grad.assign(p.size(), Vec3{});
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < N; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    Vec3 s{};
+    const double pi = pressure[i];
+    const bool free_surface = surface[i] & 1;
+    const bool corrected = corrected_interior || free_surface;
+    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+      const auto j = c.list.index[q];
+      const Vec3 xij = p.position[i] - p.position[j];
+      const double f = c.kernel.gradient_factor(norm(xij));
+      s += xij * (f * (corrected_interior ? pressure[j] - pi : pressure[j] + pi));
+    }
+    s *= c.volume;
+    if (!corrected) s *= c.gradient_scale;
+    if (corrected) {
+      const Mat3& m = L[i];
+      s = Vec3{m[0] * s.x + m[1] * s.y + m[2] * s.z, m[3] * s.x + m[4] * s.y + m[5] * s.z,
+               m[6] * s.x + m[7] * s.y + m[8] * s.z};
+    }
+    grad[i] = s;
+  }
+}
+
+}  // namespace inundate::sim::isph

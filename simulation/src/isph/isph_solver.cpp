@@ -1,0 +1,191 @@
+#include "inundate/simulation/isph/isph_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "steps.hpp"
+
+namespace inundate::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::vector<std::size_t> worst(const std::vector<double>& score, std::size_t count) {
+  std::vector<std::size_t> idx(score.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  count = std::min(count, idx.size());
+  std::partial_sort(idx.begin(), idx.begin() + static_cast<std::ptrdiff_t>(count), idx.end(),
+                    [&](std::size_t a, std::size_t b) { return score[a] > score[b]; });
+  idx.resize(count);
+  return idx;
+}
+
+}  // namespace
+
+IsphSolver::IsphSolver(IsphConfig config, std::unique_ptr<PressureSolver> pressure_solver)
+    : config_(config),
+      kernel_(config.kernel, config.h, config.dimension),
+      n0_(lattice_number_density(kernel_, config.dx)),
+      pressure_solver_(pressure_solver ? std::move(pressure_solver)
+                                       : make_pressure_solver(PressureSolverType::BiCGStabJacobi)) {}
+
+IsphSolver::~IsphSolver() = default;
+
+double IsphSolver::stable_time_step(const Particles& p) const {
+  double umax2 = 0.0;
+  const auto N = static_cast<std::int64_t>(p.size());
+#pragma omp parallel for schedule(static) reduction(max : umax2)
+  for (std::int64_t i = 0; i < N; ++i)
+    if (p.kind[i] == Kind::Fluid) umax2 = std::max(umax2, norm2(p.velocity[i]));
+  const double h = kernel_.h();
+  double dt = config_.dt_max;
+  const double umax = std::max(std::sqrt(umax2), config_.reference_speed);
+  if (umax > 0.0) dt = std::min(dt, config_.cfl * h / umax);                          // CFL
+  if (config_.viscosity > 0.0) dt = std::min(dt, 0.125 * h * h / config_.viscosity);  // viscous
+  const double g = norm(config_.gravity);
+  if (g > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / g));                             // body force
+  return dt;
+}
+
+StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, PhaseTimes& times) {
+  auto t0 = Clock::now();
+  const int dim = config_.dimension;
+  const double support = kernel_.support();
+  if (config_.reorder_interval > 0 && step_index % config_.reorder_interval == 0) {
+    const CellGrid g = build_cell_grid(p.position, support, dim);
+    p.permute(cell_order(g));
+  }
+  {
+    const CellGrid g = build_cell_grid(p.position, support, dim);
+    build_neighbour_list(p.position, g, support, dim, list_);
+  }
+  times.neighbours += seconds_since(t0);
+  t0 = Clock::now();
+
+  isph::StepContext c{config_, kernel_, list_, std::pow(config_.dx, dim), n0_, 0.01 * config_.h * config_.h};
+  isph::lattice_operator_scales(kernel_, config_.dx, c.eta2, c.gradient_scale, c.laplacian_scale);
+  const auto N = static_cast<std::int64_t>(p.size());
+  StepReport report;
+  report.dt = dt;
+
+  isph::number_density(p.position, c, number_density_);
+  report.free_surface = isph::detect_free_surface(p, number_density_, c, surface_);
+  double volume_error = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : volume_error)
+  for (std::int64_t i = 0; i < N; ++i)
+    if (p.kind[i] == Kind::Fluid && surface_[i] == 0)
+      volume_error = std::max(volume_error, std::abs(number_density_[i] / n0_ - 1.0));
+  report.volume_error = volume_error;
+
+  std::vector<isph::Mat3> L;
+  const bool corrected = config_.kernel_gradient_correction;
+  isph::gradient_correction(p.position, p, c, corrected ? std::vector<std::uint8_t>{} : surface_, L);
+  const std::vector<isph::Mat3>* Lp = corrected ? &L : nullptr;
+
+  eddy_viscosity_.clear();
+  if (config_.smagorinsky) isph::smagorinsky_viscosity(p, c, eddy_viscosity_);
+  isph::predict_velocity(p, c, dt, eddy_viscosity_, u_star_);
+  isph::velocity_divergence(p, u_star_, c, divergence_);
+  times.other += seconds_since(t0);
+  t0 = Clock::now();
+
+  isph::assemble_pressure_poisson(p, number_density_, surface_, divergence_, u_star_, c, dt, unknown_, system_);
+  solution_.assign(static_cast<std::size_t>(system_.rows()), 0.0);
+  for (std::int64_t i = 0; i < N; ++i)
+    if (unknown_[i] >= 0) solution_[unknown_[i]] = p.pressure[i];  // warm start
+  times.ppe_assembly += seconds_since(t0);
+  t0 = Clock::now();
+
+  const SolveResult solved =
+      pressure_solver_->solve(system_, solution_, config_.ppe_tolerance, config_.ppe_max_iterations);
+  times.ppe_solve += seconds_since(t0);
+  t0 = Clock::now();
+  report.ppe_iterations = solved.iterations;
+  report.ppe_residual = solved.relative_residual;
+  report.ppe_unknowns = system_.rows();
+  if (!solved.converged || !std::isfinite(solved.relative_residual)) {
+    // Offending particles: the rows with the largest residual.
+    std::vector<double> score(p.size(), 0.0);
+    for (std::int64_t i = 0; i < N; ++i) {
+      const std::int32_t r = unknown_[i];
+      if (r < 0) continue;
+      double ax = 0.0;
+      for (std::int32_t e = system_.row_start[r]; e < system_.row_start[r + 1]; ++e)
+        ax += system_.value[e] * solution_[system_.column[e]];
+      const double res = std::abs(system_.rhs[r] - ax);
+      score[i] = std::isfinite(res) ? res : 1e300;
+    }
+    std::ostringstream m;
+    m << "pressure Poisson equation did not converge: relative residual " << solved.relative_residual
+      << " after " << solved.iterations << " iterations (tolerance " << config_.ppe_tolerance << ", limit "
+      << config_.ppe_max_iterations << ")";
+    throw SimulationFailure(m.str(), worst(score, 100));
+  }
+
+  std::vector<double> pressure;
+  isph::scatter_pressure(p, unknown_, solution_, c, pressure);
+  isph::pressure_gradient(p, pressure, L, surface_, corrected, c, grad_p_);
+
+  // Corrector (Asai et al. 2012, step 3): uⁿ⁺¹ = u* − (Δt/ρ0) ∇pⁿ⁺¹, xⁿ⁺¹ = xⁿ + Δt uⁿ⁺¹.
+  std::vector<Vec3> x_new = p.position;
+  std::vector<Vec3>& u_new = u_star_;
+  const double scale = dt / config_.density;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < N; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    u_new[i] -= grad_p_[i] * scale;
+    x_new[i] += u_new[i] * dt;
+  }
+  if (config_.shifting) isph::shift_particles(p, x_new, u_new, surface_, Lp, c);
+
+  // Failure checks before anything is committed.
+  std::vector<double> bad(p.size(), 0.0);
+  std::int64_t nonfinite = 0, outside = 0;
+  double umax2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : nonfinite, outside) reduction(max : umax2)
+  for (std::int64_t i = 0; i < N; ++i) {
+    const Vec3& x = x_new[i];
+    const Vec3& u = u_new[i];
+    if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(u.x) &&
+          std::isfinite(u.y) && std::isfinite(u.z) && std::isfinite(pressure[i]))) {
+      bad[i] = 2.0;
+      ++nonfinite;
+      continue;
+    }
+    if (x.x < config_.domain_min.x || x.y < config_.domain_min.y || x.z < config_.domain_min.z ||
+        x.x > config_.domain_max.x || x.y > config_.domain_max.y || x.z > config_.domain_max.z) {
+      bad[i] = 1.0;
+      ++outside;
+    }
+    if (p.kind[i] == Kind::Fluid) umax2 = std::max(umax2, norm2(u));
+  }
+  if (nonfinite > 0 || outside > 0) {
+    std::ostringstream m;
+    if (nonfinite > 0) m << nonfinite << " particle(s) with NaN or Inf position, velocity or pressure";
+    if (nonfinite > 0 && outside > 0) m << "; ";
+    if (outside > 0)
+      m << outside << " particle(s) left the domain [" << config_.domain_min.x << ", " << config_.domain_max.x
+        << "] x [" << config_.domain_min.y << ", " << config_.domain_max.y << "]"
+        << (dim == 3 ? " x [" + std::to_string(config_.domain_min.z) + ", " + std::to_string(config_.domain_max.z) + "]" : "");
+    std::vector<std::size_t> idx;
+    for (std::int64_t i = 0; i < N; ++i)
+      if (bad[i] > 0.0) idx.push_back(static_cast<std::size_t>(i));
+    throw SimulationFailure(m.str(), idx);
+  }
+  report.max_speed = std::sqrt(umax2);
+
+  p.position.swap(x_new);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < N; ++i)
+    if (p.kind[i] == Kind::Fluid) p.velocity[i] = u_new[i];
+  p.pressure.swap(pressure);
+  times.other += seconds_since(t0);
+  return report;
+}
+
+}  // namespace inundate::sim

@@ -1,0 +1,77 @@
+#include <cmath>
+
+#include "steps.hpp"
+
+namespace inundate::sim::isph {
+
+void smagorinsky_viscosity(const Particles& p, const StepContext& c, std::vector<double>& nu_t) {
+  const auto N = static_cast<std::int64_t>(p.size());
+  nu_t.assign(p.size(), 0.0);
+  const double l = c.config.smagorinsky_cs * c.config.dx;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < N; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    double g[3][3] = {};  // ∂u_a/∂x_b = Σ_j V (u_j − u_i)_a (∇W)_b
+    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+      const auto j = c.list.index[q];
+      const Vec3 xij = p.position[i] - p.position[j];
+      const Vec3 gw = c.kernel.gradient(xij, norm(xij)) * c.volume;
+      const Vec3 du = p.velocity[j] - p.velocity[i];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) g[a][b] += du[a] * gw[b];
+    }
+    double ss = 0.0;  // S:S with S = (∇u + ∇uᵀ)/2
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        const double s = 0.5 * (g[a][b] + g[b][a]);
+        ss += s * s;
+      }
+    nu_t[i] = l * l * std::sqrt(2.0 * ss);
+  }
+}
+
+void predict_velocity(const Particles& p, const StepContext& c, double dt, const std::vector<double>& nu_t,
+                      std::vector<Vec3>& u_star) {
+  const auto N = static_cast<std::int64_t>(p.size());
+  u_star.resize(p.size());
+  const double nu = c.config.viscosity;
+  const bool eddy = !nu_t.empty();
+  const Vec3 g = c.config.gravity;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < N; ++i) {
+    if (p.kind[i] != Kind::Fluid) {
+      u_star[i] = p.velocity[i];
+      continue;
+    }
+    Vec3 lap{};
+    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+      const auto j = c.list.index[q];
+      const Vec3 xij = p.position[i] - p.position[j];
+      const double r2 = norm2(xij);
+      const double a = 2.0 * c.laplacian_scale * c.volume * c.kernel.gradient_factor(std::sqrt(r2)) * r2 / (r2 + c.eta2);
+      const double nu_ij = nu + (eddy ? 0.5 * (nu_t[i] + (p.kind[j] == Kind::Fluid ? nu_t[j] : nu_t[i])) : 0.0);
+      lap += (p.velocity[i] - p.velocity[j]) * (a * nu_ij);
+    }
+    u_star[i] = p.velocity[i] + (lap + g) * dt;
+  }
+}
+
+void velocity_divergence(const Particles& p, const std::vector<Vec3>& u_star, const StepContext& c,
+                         std::vector<double>& div) {
+  const auto N = static_cast<std::int64_t>(p.size());
+  div.assign(p.size(), 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < N; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    double s = 0.0;
+    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+      const auto j = c.list.index[q];
+      if (p.kind[j] != Kind::Fluid) continue;
+      const Vec3 xij = p.position[i] - p.position[j];
+      s += dot(u_star[j] - u_star[i], xij) * c.kernel.gradient_factor(norm(xij));
+    }
+    div[i] = s * c.volume * c.gradient_scale;
+  }
+}
+
+}  // namespace inundate::sim::isph

@@ -1,0 +1,159 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cstring>
+#include <stdexcept>
+
+#include "steps.hpp"
+
+namespace inundate::sim::isph {
+namespace {
+
+// A_ij = 2V (x_ij·∇W_ij)/(|x_ij|² + η²): ⟨∇²φ⟩_i = Σ_j A_ij (φ_i − φ_j) (standard SPH Laplacian, METHODS.md).
+inline double laplacian_weight(const Vec3& xij, const StepContext& c) {
+  const double r2 = norm2(xij);
+  return 2.0 * c.laplacian_scale * c.volume * c.kernel.gradient_factor(std::sqrt(r2)) * r2 / (r2 + c.eta2);
+}
+
+
+}  // namespace
+
+void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
+                               const std::vector<std::uint8_t>& surface, const std::vector<double>& div,
+                               const std::vector<Vec3>& u_star, const StepContext& c, double dt,
+                               std::vector<std::int32_t>& unknown, PoissonSystem& s) {
+  const auto N = static_cast<std::int64_t>(p.size());
+  // Unknowns: interior fluid, and every solid particle with a fluid particle in its support.
+  unknown.assign(p.size(), -1);
+  std::vector<std::uint8_t> active(p.size(), 0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < N; ++i) {
+    if (p.kind[i] == Kind::Fluid) {
+      active[i] = !(surface[i] & 1);
+      continue;
+    }
+    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q)
+      if (p.kind[c.list.index[q]] == Kind::Fluid) {
+        active[i] = 1;
+        break;
+      }
+  }
+  std::int64_t rows = 0;
+  for (std::int64_t i = 0; i < N; ++i)
+    if (active[i]) unknown[i] = static_cast<std::int32_t>(rows++);
+  if (rows >= std::numeric_limits<std::int32_t>::max())
+    throw std::runtime_error("pressure Poisson system: more than 2^31 unknowns");
+
+  std::vector<std::int64_t> row_particle(static_cast<std::size_t>(rows));
+  for (std::int64_t i = 0; i < N; ++i)
+    if (unknown[i] >= 0) row_particle[unknown[i]] = i;
+
+  // Upper bound of each row's length: its neighbours plus the diagonal.
+  std::vector<std::int64_t> upper(static_cast<std::size_t>(rows) + 1, 0);
+  for (std::int64_t r = 0; r < rows; ++r) {
+    const auto i = row_particle[r];
+    upper[r + 1] = upper[r] + (c.list.end(i) - c.list.begin(i)) + 1;
+  }
+  if (upper[rows] >= std::numeric_limits<std::int32_t>::max())
+    throw std::runtime_error("pressure Poisson system: more than 2^31 nonzeros");
+  std::vector<std::int32_t> column(static_cast<std::size_t>(upper[rows]));
+  std::vector<double> value(static_cast<std::size_t>(upper[rows]));
+  std::vector<std::int32_t> length(static_cast<std::size_t>(rows));
+  s.rhs.assign(static_cast<std::size_t>(rows), 0.0);
+
+  const double rho0 = c.config.density;
+  const double alpha = c.config.alpha;
+  const Vec3 g = c.config.gravity;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t r = 0; r < rows; ++r) {
+    const auto i = row_particle[r];
+    std::int64_t out = upper[r];
+    column[out] = static_cast<std::int32_t>(r);  // diagonal first, then neighbours in list order
+    value[out] = 0.0;
+    ++out;
+    if (p.kind[i] == Kind::Fluid) {
+      double diagonal_sum = 0.0;
+      for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+        const auto j = c.list.index[q];
+        const double a = laplacian_weight(p.position[i] - p.position[j], c);
+        diagonal_sum += a;
+        if (unknown[j] >= 0) {
+          column[out] = unknown[j];
+          value[out] = a;  // row scaled by −1: positive diagonal
+          ++out;
+        }
+      }
+      value[upper[r]] = -diagonal_sum;
+      // Near the free surface the kernel support is truncated and n_i < n0 says nothing about
+      // compression: there the source is the divergence-free one alone.
+      const double rho_n = surface[i] == 0 ? rho0 * n[i] / c.n0 : rho0;
+      const double source = (rho0 + alpha * rho_n) / dt * div[i] + alpha * (rho0 - rho_n) / (dt * dt);
+      s.rhs[r] = -source;
+    } else {
+      // Solid: p_s = Σ_f W_sf [p_f + ρ0 g·x_sf + ρ0 ((a_f − g)·n_s)(x_sf·n_s)] / Σ_f W_sf, x_sf = x_s − x_f,
+      // a_f = (u*_f − u_s)/Δt: the hydrostatic extrapolation of Adami, Hu & Adams (2012, eq. 27) plus the
+      // normal deceleration the wall must impose on fluid that approaches it (the Neumann condition of the
+      // projection). Only the normal part of a_f − g, so that a tangential flow along a wall adds nothing.
+      const Vec3 nrm = p.normal[i];
+      double wsum = 0.0, known = 0.0;
+      for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+        const auto j = c.list.index[q];
+        if (p.kind[j] != Kind::Fluid) continue;
+        const double w = c.kernel.value(norm(p.position[i] - p.position[j]));
+        wsum += w;
+        const Vec3 xsf = p.position[i] - p.position[j];
+        const double an = dot((u_star[j] - p.velocity[i]) / dt - g, nrm);
+        known += w * rho0 * (dot(g, xsf) + an * dot(xsf, nrm));
+        if (unknown[j] >= 0) {
+          column[out] = unknown[j];
+          value[out] = -w;
+          ++out;
+        }
+      }
+      const double inv = wsum > 0.0 ? 1.0 / wsum : 1.0;
+      value[upper[r]] = 1.0;
+      for (std::int64_t e = upper[r] + 1; e < out; ++e) value[e] *= inv;
+      s.rhs[r] = known * inv;
+    }
+    // Sort the row by column (insertion sort: rows are short and nearly sorted).
+    for (std::int64_t a = upper[r] + 1; a < out; ++a) {
+      const std::int32_t col = column[a];
+      const double val = value[a];
+      std::int64_t b = a - 1;
+      while (b >= upper[r] && column[b] > col) {
+        column[b + 1] = column[b];
+        value[b + 1] = value[b];
+        --b;
+      }
+      column[b + 1] = col;
+      value[b + 1] = val;
+    }
+    length[r] = static_cast<std::int32_t>(out - upper[r]);
+  }
+  // Compact the rows in place (each row's final start is at or before its upper-bound start).
+  s.row_start.assign(static_cast<std::size_t>(rows) + 1, 0);
+  std::int64_t pos = 0;
+  for (std::int64_t r = 0; r < rows; ++r) {
+    s.row_start[r] = static_cast<std::int32_t>(pos);
+    if (pos != upper[r]) {
+      std::memmove(&column[pos], &column[upper[r]], sizeof(std::int32_t) * length[r]);
+      std::memmove(&value[pos], &value[upper[r]], sizeof(double) * length[r]);
+    }
+    pos += length[r];
+  }
+  s.row_start[rows] = static_cast<std::int32_t>(pos);
+  column.resize(pos);
+  value.resize(pos);
+  s.column = std::move(column);
+  s.value = std::move(value);
+}
+
+void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unknown,
+                      const std::vector<double>& solution, const StepContext& c, std::vector<double>& pressure) {
+  const auto N = static_cast<std::int64_t>(p.size());
+  pressure.resize(p.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < N; ++i) pressure[i] = unknown[i] >= 0 ? solution[unknown[i]] : 0.0;
+}
+
+}  // namespace inundate::sim::isph

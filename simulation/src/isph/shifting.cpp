@@ -1,0 +1,67 @@
+#include <algorithm>
+#include <cmath>
+
+#include "steps.hpp"
+
+namespace inundate::sim::isph {
+
+void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u,
+                     const std::vector<std::uint8_t>& surface, const std::vector<Mat3>* L, const StepContext& c) {
+  const auto N = static_cast<std::int64_t>(p.size());
+  const double h = c.kernel.h();
+  const double coefficient = c.config.shifting_coefficient * h * h;
+  const double max_shift = 0.2 * h;
+  std::vector<Vec3> shift(p.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < N; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    Vec3 grad_c{};  // ∇C_i = Σ_j V ∇W_ij over every neighbour (solids count as full)
+    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+      const auto j = c.list.index[q];
+      const Vec3 xij = x[i] - x[j];
+      grad_c += c.kernel.gradient(xij, norm(xij));
+    }
+    grad_c *= c.volume;
+    Vec3 dr = grad_c * (-coefficient);
+    if (surface[i] != 0) {
+      // Lind et al. (2012): near the free surface keep only the part tangential to it; the normal is −∇C/|∇C|.
+      const double gn = norm(grad_c);
+      if (gn > 0.0) {
+        const Vec3 nrm = grad_c / gn;
+        dr -= nrm * dot(dr, nrm);
+      }
+    }
+    const double len = norm(dr);
+    if (len > max_shift) dr *= max_shift / len;
+    shift[i] = dr;
+  }
+  // Taylor step of the velocity, u' = u + (δr·∇)u, with ∇u at the unshifted positions.
+  std::vector<Vec3> du(p.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < N; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    const Vec3 dr = shift[i];
+    if (dr.x == 0.0 && dr.y == 0.0 && dr.z == 0.0) continue;
+    Vec3 dir_derivative{};  // Σ_j V (u_j − u_i) (∇W_ij·δr)
+    Vec3 drl = dr;
+    if (L) {  // (L∇W)·δr = ∇W·(Lᵀδr)
+      const Mat3& m = (*L)[i];
+      drl = Vec3{m[0] * dr.x + m[3] * dr.y + m[6] * dr.z, m[1] * dr.x + m[4] * dr.y + m[7] * dr.z,
+                 m[2] * dr.x + m[5] * dr.y + m[8] * dr.z};
+    }
+    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+      const auto j = c.list.index[q];
+      const Vec3 xij = x[i] - x[j];
+      dir_derivative += (u[j] - u[i]) * dot(c.kernel.gradient(xij, norm(xij)), drl);
+    }
+    du[i] = dir_derivative * c.volume;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < N; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    x[i] += shift[i];
+    u[i] += du[i];
+  }
+}
+
+}  // namespace inundate::sim::isph

@@ -1,0 +1,90 @@
+#pragma once
+// The equations of one ISPH step, each a free function over the particle arrays and the step's
+// neighbour list (private to simulation/). V_j = dx^d for every particle (incompressible, ρ = ρ0).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "inundate/simulation/isph/config.hpp"
+#include "inundate/simulation/kernels.hpp"
+#include "inundate/simulation/neighbours.hpp"
+#include "inundate/simulation/particles.hpp"
+#include "inundate/simulation/pressure_solver.hpp"
+
+namespace inundate::sim::isph {
+
+struct StepContext {
+  const IsphConfig& config;
+  const Kernel& kernel;
+  const NeighbourList& list;
+  double volume;  // V = dx^d
+  double n0;      // reference number density
+  double eta2;    // 0.01 h², regularises 1/|r|² in the Laplacians
+  // Lattice normalisation: with h = 1.2Δx the lattice sums of the kernel moments miss their integrals by a
+  // few per cent (Σ_j V ∇W_ij ⊗ x_ji = 0.964 I in 2D); these scalars make the gradient and the Laplacian
+  // exact for linear and quadratic fields on the initial lattice, so that a still tank is in equilibrium
+  // at the hydrostatic pressure. Scalars keep the symmetric gradient momentum-conserving.
+  double gradient_scale = 1.0;
+  double laplacian_scale = 1.0;
+};
+
+// The two scalars above for a kernel on a lattice of spacing dx in `dimension` dimensions.
+void lattice_operator_scales(const Kernel& kernel, double dx, double eta2, double& gradient_scale,
+                             double& laplacian_scale);
+
+// n_i = Σ_j W_ij, self included, over every kind.
+void number_density(const std::vector<Vec3>& x, const StepContext& c, std::vector<double>& n);
+
+// Free surface: n_i < β n0 (fluid and wall particles). Also returns, through `near_surface`, the fluid
+// particles that have a free-surface neighbour (for shifting). Returns the fluid free-surface count.
+std::int64_t detect_free_surface(const Particles& p, const std::vector<double>& n, const StepContext& c,
+                                 std::vector<std::uint8_t>& surface);
+
+// Bonet & Lok (1999) correction matrix L_i = [Σ_j V ∇W_ij ⊗ (x_j - x_i)]⁻¹ (identity where ill-conditioned).
+using Mat3 = std::array<double, 9>;
+// Computed for fluid particles with `select[i] != 0` (all fluid when `select` is empty); identity elsewhere.
+void gradient_correction(const std::vector<Vec3>& x, const Particles& p, const StepContext& c,
+                         const std::vector<std::uint8_t>& select, std::vector<Mat3>& L);
+
+// Smagorinsky eddy viscosity ν_t = (C_s Δx)² √(2 S:S) (METHODS.md, "Turbulence").
+void smagorinsky_viscosity(const Particles& p, const StepContext& c, std::vector<double>& nu_t);
+
+// Predictor (Asai et al. 2012, step 1): u* = uⁿ + Δt [(ν + ν_t) ∇²uⁿ + g] for fluid, with the
+// Laplacian ⟨∇²u⟩_i = Σ_j 2V (x_ij·∇W_ij)/(|x_ij|² + η²) (u_i − u_j) (Morris et al. 1997 form).
+// Solid particles keep their own (wall) velocity.
+void predict_velocity(const Particles& p, const StepContext& c, double dt, const std::vector<double>& nu_t,
+                      std::vector<Vec3>& u_star);
+
+// ∇·u*_i = Σ_j V (u*_j − u*_i)·∇W_ij over fluid neighbours, for fluid particles; the walls enter the
+// projection through their boundary rows (assemble_pressure_poisson), not through this source.
+void velocity_divergence(const Particles& p, const std::vector<Vec3>& u_star, const StepContext& c,
+                         std::vector<double>& div);
+
+// PPE (Asai et al. 2012, step 2): ∇²p_i = (ρ0/Δt) ∇·u*_i + α (ρ0 − ρ*_i)/Δt², with
+// ρ*_i = ρⁿ_i (1 − Δt ∇·u*_i) (linearised continuity), on interior fluid particles; p = 0 on the free surface.
+// Solid particles (wall and dummy) next to fluid take part through rows that extrapolate the pressure
+// from the fluid with the normal acceleration the wall imposes (the Neumann condition of the projection).
+// `unknown[i]` is the row of particle i or -1. Fluid rows are scaled so that the diagonal is positive.
+void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
+                               const std::vector<std::uint8_t>& surface, const std::vector<double>& div,
+                               const std::vector<Vec3>& u_star, const StepContext& c, double dt,
+                               std::vector<std::int32_t>& unknown, PoissonSystem& system);
+
+// Scatters the solution to particles: unknowns, p = 0 elsewhere.
+void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unknown,
+                      const std::vector<double>& solution, const StepContext& c, std::vector<double>& pressure);
+
+// ∇p_i: symmetric form Σ_j V (p_i + p_j) ∇W_ij (momentum conserving, always repulsive), scaled to the
+// lattice; with kernel gradient correction on, the first-order-exact difference form L_i Σ_j V (p_j − p_i) ∇W_ij.
+// Free-surface particles (p_i = 0, where both forms agree) always get L_i: their support is truncated, and
+// uncorrected they would feel about half the hydrostatic gradient and sink into the layer below.
+void pressure_gradient(const Particles& p, const std::vector<double>& pressure, const std::vector<Mat3>& L,
+                       const std::vector<std::uint8_t>& surface, bool corrected_interior, const StepContext& c,
+                       std::vector<Vec3>& grad);
+
+// Particle shifting (Xu et al. 2009; Lind et al. 2012): δr = −C h² ∇C, |δr| ≤ 0.2h, tangential only near
+// the free surface; velocities follow by the Taylor step u' = u + (δr·∇)u. Acts on fluid particles.
+void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u,
+                     const std::vector<std::uint8_t>& surface, const std::vector<Mat3>* L, const StepContext& c);
+
+}  // namespace inundate::sim::isph

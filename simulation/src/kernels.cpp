@@ -1,0 +1,58 @@
+#include "inundate/simulation/kernels.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace inundate::sim {
+
+Kernel::Kernel(KernelType type, double h, int dimension) : type_(type), h_(h), dimension_(dimension) {
+  if (dimension != 2 && dimension != 3) throw std::invalid_argument("Kernel: dimension must be 2 or 3");
+  if (!(h > 0.0)) throw std::invalid_argument("Kernel: h must be positive");
+  const double pi = std::numbers::pi;
+  switch (type) {
+    case KernelType::WendlandC2:  // Wendland (1995); 2D 7/(4πh²), 3D 21/(16πh³)
+      sigma_ = dimension == 2 ? 7.0 / (4.0 * pi * h * h) : 21.0 / (16.0 * pi * h * h * h);
+      break;
+    case KernelType::CubicSpline:  // Monaghan & Lattanzio (1985); 2D 10/(7πh²), 3D 1/(πh³)
+      sigma_ = dimension == 2 ? 10.0 / (7.0 * pi * h * h) : 1.0 / (pi * h * h * h);
+      break;
+  }
+}
+
+double Kernel::value(double r) const {
+  const double q = r / h_;
+  if (q >= 2.0) return 0.0;
+  if (type_ == KernelType::WendlandC2) {
+    const double a = 1.0 - 0.5 * q;
+    return sigma_ * a * a * a * a * (2.0 * q + 1.0);
+  }
+  if (q < 1.0) return sigma_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+  const double b = 2.0 - q;
+  return sigma_ * 0.25 * b * b * b;
+}
+
+double Kernel::gradient_factor(double r) const {
+  const double q = r / h_;
+  if (q >= 2.0) return 0.0;
+  if (type_ == KernelType::WendlandC2) {
+    // dW/dq = -5 q (1 - q/2)^3 σ  →  (1/r) dW/dr = -5 (1 - q/2)^3 σ / h²
+    const double a = 1.0 - 0.5 * q;
+    return -5.0 * a * a * a * sigma_ / (h_ * h_);
+  }
+  if (q < 1.0) return sigma_ * (-3.0 + 2.25 * q) / (h_ * h_);
+  const double b = 2.0 - q;
+  return -0.75 * sigma_ * b * b / (q * h_ * h_);
+}
+
+double lattice_number_density(const Kernel& kernel, double dx) {
+  const int reach = static_cast<int>(std::ceil(kernel.support() / dx));
+  const int kz = kernel.dimension() == 3 ? reach : 0;
+  double n = 0.0;
+  for (int i = -reach; i <= reach; ++i)
+    for (int j = -reach; j <= reach; ++j)
+      for (int k = -kz; k <= kz; ++k) n += kernel.value(dx * std::sqrt(double(i * i + j * j + k * k)));
+  return n;
+}
+
+}  // namespace inundate::sim

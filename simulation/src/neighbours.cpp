@@ -1,0 +1,117 @@
+#include "inundate/simulation/neighbours.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace inundate::sim {
+
+std::size_t CellGrid::cell_of(const Vec3& x) const {
+  auto clampi = [](double v, int n) { return std::clamp(static_cast<int>(std::floor(v)), 0, n - 1); };
+  const int i = clampi((x.x - origin.x) / cell, nx);
+  const int j = clampi((x.y - origin.y) / cell, ny);
+  const int k = clampi((x.z - origin.z) / cell, nz);
+  return (static_cast<std::size_t>(k) * ny + j) * nx + i;
+}
+
+CellGrid build_cell_grid(const std::vector<Vec3>& x, double cell, int dimension) {
+  CellGrid g;
+  g.cell = cell;
+  if (x.empty()) {
+    g.cell_start.assign(2, 0);
+    return g;
+  }
+  Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+          std::numeric_limits<double>::max()};
+  Vec3 hi = -lo;
+  for (const Vec3& p : x)
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], p[d]);
+      hi[d] = std::max(hi[d], p[d]);
+    }
+  g.origin = lo;
+  auto count = [&](int d) {
+    const double n = std::floor((hi[d] - lo[d]) / cell) + 1.0;
+    if (n > 1.0e7) throw std::runtime_error("neighbour grid: particles spread over too many cells (diverged?)");
+    return static_cast<int>(n);
+  };
+  g.nx = count(0);
+  g.ny = count(1);
+  g.nz = dimension == 3 ? count(2) : 1;
+  if (static_cast<double>(g.nx) * g.ny * g.nz > 4.0e8)
+    throw std::runtime_error("neighbour grid: more than 4e8 cells (particles far apart, diverged?)");
+
+  const std::size_t ncell = g.cells();
+  std::vector<std::uint32_t> cell_index(x.size());
+  g.cell_start.assign(ncell + 1, 0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    cell_index[i] = static_cast<std::uint32_t>(g.cell_of(x[i]));
+    ++g.cell_start[cell_index[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) g.cell_start[c + 1] += g.cell_start[c];
+  g.sorted.resize(x.size());
+  std::vector<std::uint32_t> fill(g.cell_start.begin(), g.cell_start.end() - 1);
+  for (std::size_t i = 0; i < x.size(); ++i) g.sorted[fill[cell_index[i]]++] = static_cast<std::uint32_t>(i);
+  return g;
+}
+
+void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double radius, int dimension,
+                          NeighbourList& out) {
+  if (g.cell < radius * (1.0 - 1e-12)) throw std::invalid_argument("neighbour grid cell smaller than radius");
+  const std::size_t n = x.size();
+  const double r2 = radius * radius;
+  out.radius = radius;
+  out.offset.assign(n + 1, 0);
+  const int nthreads = omp_get_max_threads();
+  std::vector<std::vector<std::uint32_t>> local(nthreads);
+  std::vector<std::size_t> first(nthreads + 1, 0);
+  for (int t = 0; t <= nthreads; ++t) first[t] = n * t / nthreads;
+
+#pragma omp parallel num_threads(nthreads)
+  {
+    const int t = omp_get_thread_num();
+    std::vector<std::uint32_t>& mine = local[t];
+    mine.clear();
+    mine.reserve((first[t + 1] - first[t]) * (dimension == 3 ? 64 : 24));
+    const int kz = dimension == 3 ? 1 : 0;
+    for (std::size_t i = first[t]; i < first[t + 1]; ++i) {
+      const Vec3 xi = x[i];
+      const int ci = std::clamp(static_cast<int>(std::floor((xi.x - g.origin.x) / g.cell)), 0, g.nx - 1);
+      const int cj = std::clamp(static_cast<int>(std::floor((xi.y - g.origin.y) / g.cell)), 0, g.ny - 1);
+      const int ck = std::clamp(static_cast<int>(std::floor((xi.z - g.origin.z) / g.cell)), 0, g.nz - 1);
+      const std::size_t before = mine.size();
+      for (int dk = -kz; dk <= kz; ++dk) {
+        const int k = ck + dk;
+        if (k < 0 || k >= g.nz) continue;
+        for (int dj = -1; dj <= 1; ++dj) {
+          const int j = cj + dj;
+          if (j < 0 || j >= g.ny) continue;
+          const std::size_t row = (static_cast<std::size_t>(k) * g.ny + j) * g.nx;
+          const int i0 = std::max(ci - 1, 0), i1 = std::min(ci + 1, g.nx - 1);
+          // cells i0..i1 of one row are contiguous in the sorted array
+          const std::uint32_t s = g.cell_start[row + i0], e = g.cell_start[row + i1 + 1];
+          for (std::uint32_t q = s; q < e; ++q) {
+            const std::uint32_t jdx = g.sorted[q];
+            if (jdx == i) continue;
+            if (norm2(x[jdx] - xi) < r2) mine.push_back(jdx);
+          }
+        }
+      }
+      out.offset[i + 1] = static_cast<std::int64_t>(mine.size() - before);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+  out.index.resize(static_cast<std::size_t>(out.offset[n]));
+  std::size_t pos = 0;
+  for (int t = 0; t < nthreads; ++t) {
+    std::copy(local[t].begin(), local[t].end(), out.index.begin() + static_cast<std::ptrdiff_t>(pos));
+    pos += local[t].size();
+  }
+}
+
+std::vector<std::uint32_t> cell_order(const CellGrid& grid) { return grid.sorted; }
+
+}  // namespace inundate::sim

@@ -1,0 +1,170 @@
+// Shared-memory pressure solves.
+//  - bicgstab-jacobi: BiCGSTAB (van der Vorst 1992) with a Jacobi preconditioner, written over our
+//    compressed rows with OpenMP; reductions are summed over a fixed partition of the rows, so the
+//    result is bitwise reproducible for a fixed thread count.
+//  - bicgstab-ilut: Eigen's BiCGSTAB with an incomplete LU (ILUT) preconditioner, on a copy of the
+//    rows in an Eigen::SparseMatrix (Eigen 3.4's solvers do not accept a Map of the rows).
+#include <omp.h>
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+#include <cmath>
+#include <vector>
+
+#include "inundate/simulation/pressure_solver.hpp"
+
+namespace inundate::sim {
+namespace {
+
+class JacobiBiCGStab final : public PressureSolver {
+ public:
+  SolveResult solve(const PoissonSystem& s, std::vector<double>& x, double tolerance,
+                    int max_iterations) override {
+    SolveResult out;
+    const std::int64_t n = s.rows();
+    x.resize(static_cast<std::size_t>(n), 0.0);
+    if (n == 0) {
+      out.converged = true;
+      return out;
+    }
+    inv_diag_.assign(n, 1.0);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e)
+        if (s.column[e] == i && s.value[e] != 0.0) inv_diag_[i] = 1.0 / s.value[e];
+
+    r_.resize(n); r0_.resize(n); p_.resize(n); v_.resize(n); y_.resize(n); z_.resize(n); t_.resize(n);
+    const double bnorm = std::sqrt(dot(s.rhs, s.rhs));
+    if (bnorm == 0.0) {
+      std::fill(x.begin(), x.end(), 0.0);
+      out.converged = true;
+      return out;
+    }
+    multiply(s, x, r_);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) r_[i] = s.rhs[i] - r_[i];
+    r0_ = r_;
+    double rho = 1.0, alpha = 1.0, omega = 1.0;
+    std::fill(p_.begin(), p_.end(), 0.0);
+    std::fill(v_.begin(), v_.end(), 0.0);
+    double rnorm = std::sqrt(dot(r_, r_));
+    int it = 0;
+    const double target = tolerance * bnorm;
+    while (rnorm > target && it < max_iterations) {
+      const double rho_new = dot(r0_, r_);
+      if (rho_new == 0.0 || omega == 0.0) break;  // breakdown
+      const double beta = (rho_new / rho) * (alpha / omega);
+      rho = rho_new;
+#pragma omp parallel for schedule(static)
+      for (std::int64_t i = 0; i < n; ++i) {
+        p_[i] = r_[i] + beta * (p_[i] - omega * v_[i]);
+        y_[i] = inv_diag_[i] * p_[i];
+      }
+      multiply(s, y_, v_);
+      const double r0v = dot(r0_, v_);
+      if (r0v == 0.0) break;
+      alpha = rho / r0v;
+#pragma omp parallel for schedule(static)
+      for (std::int64_t i = 0; i < n; ++i) {
+        r_[i] -= alpha * v_[i];  // r now holds s = r - αv
+        z_[i] = inv_diag_[i] * r_[i];
+      }
+      multiply(s, z_, t_);
+      const double tt = dot(t_, t_);
+      omega = tt > 0.0 ? dot(t_, r_) / tt : 0.0;
+#pragma omp parallel for schedule(static)
+      for (std::int64_t i = 0; i < n; ++i) {
+        x[i] += alpha * y_[i] + omega * z_[i];
+        r_[i] -= omega * t_[i];
+      }
+      rnorm = std::sqrt(dot(r_, r_));
+      ++it;
+    }
+    // True residual, not the recursive one.
+    multiply(s, x, t_);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) t_[i] = s.rhs[i] - t_[i];
+    out.iterations = it;
+    out.relative_residual = std::sqrt(dot(t_, t_)) / bnorm;
+    out.converged = std::isfinite(out.relative_residual) && out.relative_residual <= 10.0 * tolerance;
+    return out;
+  }
+  std::string name() const override { return "bicgstab-jacobi"; }
+
+ private:
+  static void multiply(const PoissonSystem& s, const std::vector<double>& in, std::vector<double>& out) {
+    const std::int64_t n = s.rows();
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      double a = 0.0;
+      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e) a += s.value[e] * in[s.column[e]];
+      out[i] = a;
+    }
+  }
+  // Σ a_i b_i summed per fixed block, then blocks in order: reproducible for any thread count.
+  static double dot(const std::vector<double>& a, const std::vector<double>& b) {
+    constexpr std::int64_t kBlock = 4096;
+    const auto n = static_cast<std::int64_t>(a.size());
+    const std::int64_t blocks = (n + kBlock - 1) / kBlock;
+    std::vector<double> partial(static_cast<std::size_t>(blocks), 0.0);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t k = 0; k < blocks; ++k) {
+      double sum = 0.0;
+      const std::int64_t end = std::min(n, (k + 1) * kBlock);
+      for (std::int64_t i = k * kBlock; i < end; ++i) sum += a[i] * b[i];
+      partial[k] = sum;
+    }
+    double total = 0.0;
+    for (double v : partial) total += v;
+    return total;
+  }
+  std::vector<double> inv_diag_, r_, r0_, p_, v_, y_, z_, t_;
+};
+
+class IlutBiCGStab final : public PressureSolver {
+ public:
+  SolveResult solve(const PoissonSystem& s, std::vector<double>& x, double tolerance,
+                    int max_iterations) override {
+    using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor, std::int32_t>;
+    SolveResult out;
+    const auto n = static_cast<Eigen::Index>(s.rows());
+    x.resize(static_cast<std::size_t>(n), 0.0);
+    if (n == 0) {
+      out.converged = true;
+      return out;
+    }
+    SpMat A(n, n);
+    A.resizeNonZeros(static_cast<Eigen::Index>(s.nonzeros()));
+    std::copy(s.row_start.begin(), s.row_start.end(), A.outerIndexPtr());
+    std::copy(s.column.begin(), s.column.end(), A.innerIndexPtr());
+    std::copy(s.value.begin(), s.value.end(), A.valuePtr());
+    Eigen::Map<const Eigen::VectorXd> b(s.rhs.data(), n);
+    Eigen::Map<Eigen::VectorXd> xv(x.data(), n);
+    const double bnorm = b.norm();
+    if (bnorm == 0.0) {
+      xv.setZero();
+      out.converged = true;
+      return out;
+    }
+    Eigen::BiCGSTAB<SpMat, Eigen::IncompleteLUT<double, std::int32_t>> solver;
+    solver.setTolerance(tolerance);
+    solver.setMaxIterations(max_iterations);
+    solver.compute(A);
+    const Eigen::VectorXd sol = solver.solveWithGuess(b, xv);
+    xv = sol;
+    out.iterations = static_cast<int>(solver.iterations());
+    out.relative_residual = (b - A * xv).norm() / bnorm;
+    out.converged = std::isfinite(out.relative_residual) && out.relative_residual <= 10.0 * tolerance;
+    return out;
+  }
+  std::string name() const override { return "bicgstab-ilut"; }
+};
+
+}  // namespace
+
+std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverType type) {
+  if (type == PressureSolverType::BiCGStabIlu) return std::make_unique<IlutBiCGStab>();
+  return std::make_unique<JacobiBiCGStab>();
+}
+
+}  // namespace inundate::sim

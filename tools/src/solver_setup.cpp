@@ -1,0 +1,64 @@
+#include "inundate/tools/solver_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace inundate::tools {
+
+sim::IsphConfig make_isph_config(const scenarios::Scenario& s, const geometry::SeedResult& seed) {
+  sim::IsphConfig c;
+  c.dimension = s.dimension;
+  c.dx = s.dx;
+  c.h = s.solver.h_over_dx * s.dx;
+  c.kernel = s.solver.kernel == scenarios::KernelType::CubicSpline ? sim::KernelType::CubicSpline
+                                                                   : sim::KernelType::WendlandC2;
+  c.density = s.fluid.density;
+  c.viscosity = s.fluid.kinematic_viscosity;
+  c.gravity = {s.gravity[0], s.gravity[1], s.dimension == 3 ? s.gravity[2] : 0.0};
+  c.cfl = s.solver.cfl;
+  c.alpha = s.solver.alpha;
+  c.beta = s.solver.free_surface_beta;
+  c.ppe_tolerance = s.solver.ppe_tolerance;
+  c.ppe_max_iterations = s.solver.ppe_max_iterations;
+  c.shifting = s.solver.shifting;
+  c.shifting_coefficient = s.solver.shifting_coefficient;
+  c.smagorinsky = s.solver.smagorinsky;
+  c.smagorinsky_cs = s.solver.smagorinsky_cs;
+  c.kernel_gradient_correction = s.solver.kernel_gradient_correction;
+  c.dt_max = s.solver.dt_max;
+  c.reorder_interval = s.solver.reorder_interval;
+  double top = -1e300, bottom = 1e300;
+  const auto& P = seed.particles;
+  const int vertical = s.dimension - 1;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == sim::Kind::Fluid) {
+      top = std::max(top, P.position[i][vertical]);
+      bottom = std::min(bottom, P.position[i][vertical]);
+    }
+  if (top >= bottom) c.reference_speed = std::sqrt(2.0 * sim::norm(c.gravity) * (top - bottom + s.dx));
+  double extent = 0.0;
+  for (int d = 0; d < s.dimension; ++d) extent = std::max(extent, seed.bounds_max[d] - seed.bounds_min[d]);
+  for (int d = 0; d < s.dimension; ++d) {
+    c.domain_min[d] = seed.bounds_min[d] - 0.5 * extent;
+    c.domain_max[d] = seed.bounds_max[d] + 0.5 * extent;
+  }
+  return c;
+}
+
+std::vector<sim::GaugeDefinition> make_gauges(const scenarios::Scenario& s) {
+  std::vector<sim::GaugeDefinition> out;
+  for (const auto& g : s.outputs.gauges) {
+    sim::GaugeDefinition d;
+    d.name = g.name;
+    d.kind = g.type == scenarios::GaugeType::Front        ? sim::GaugeKind::Front
+             : g.type == scenarios::GaugeType::WaterLevel ? sim::GaugeKind::WaterLevel
+                                                          : sim::GaugeKind::Pressure;
+    d.position = {g.position[0], g.position[1], g.position[2]};
+    d.axis = g.axis;
+    d.direction = g.direction;
+    out.push_back(d);
+  }
+  return out;
+}
+
+}  // namespace inundate::tools
