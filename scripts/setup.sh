@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libhdf5-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
-  nlohmann-json3-dev libgtest-dev libbenchmark-dev libomp-dev
+  nlohmann-json3-dev libgtest-dev libbenchmark-dev libomp-dev hdf5-tools
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -32,3 +32,7 @@ foreach(t ${CLI_TESTS})
   add_test(NAME cli.${n} COMMAND bash ${t} $<TARGET_FILE:inundate> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${n} PROPERTIES LABELS cli TIMEOUT 900)
 endforeach()
+
+# Validation report (not a test): prints every validation error of the foundation issue against its threshold.
+add_executable(validation_report ${CMAKE_CURRENT_SOURCE_DIR}/report/validation_report.cpp)
+target_link_libraries(validation_report PRIVATE inundate_tools)

@@ -1,0 +1,175 @@
+// Runs the foundation issue's validation cases and prints each error against the threshold.
+// A report, not a test: these cases do not all meet their thresholds yet (see README, "Validation").
+// Usage: validation_report [hydrostatic|martin_moyce|buchner]...
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "inundate/simulation/gauges.hpp"
+#include "inundate/simulation/isph/isph_solver.hpp"
+#include "inundate/tools/solver_setup.hpp"
+
+using namespace inundate;
+
+namespace {
+
+scenarios::SceneNode tank(double L, double H) {
+  scenarios::SceneNode t;
+  t.type = scenarios::NodeType::Box;
+  t.box.min = {0, 0, 0};
+  t.box.max = {L, H, 0};
+  t.box.hollow = true;
+  t.box.open_faces = {"ymax"};
+  return t;
+}
+scenarios::SceneNode water(double w, double h) {
+  scenarios::SceneNode n;
+  n.type = scenarios::NodeType::Water;
+  n.water.min = {0, 0, 0};
+  n.water.max = {w, h, 0};
+  return n;
+}
+scenarios::Scenario base(double dx, double duration) {
+  scenarios::Scenario s;
+  s.name = "validation";
+  s.dimension = 2;
+  s.dx = dx;
+  s.duration = duration;
+  s.gravity = {0, -9.81, 0};
+  return s;
+}
+
+// Runs to s.duration, calling `each(t, solver, particles, report)` after every step.
+template <class F>
+bool run(const scenarios::Scenario& s, F each, double* max_volume_error) {
+  auto seed = geometry::seed_particles(s);
+  sim::IsphSolver solver(tools::make_isph_config(s, seed));
+  sim::Particles& p = seed.particles;
+  sim::PhaseTimes times;
+  double t = 0.0;
+  long step = 0;
+  *max_volume_error = 0.0;
+  while (t < s.duration * (1 - 1e-12)) {
+    const double dt = std::min(solver.stable_time_step(p), s.duration - t);
+    sim::StepReport r;
+    try {
+      r = solver.step(p, dt, step, times);
+    } catch (const std::exception& e) {
+      std::printf("  run failed at t=%.4f: %s\n", t, e.what());
+      return false;
+    }
+    t += dt;
+    ++step;
+    *max_volume_error = std::max(*max_volume_error, r.volume_error);
+    each(t, solver, p, r);
+  }
+  return true;
+}
+
+void hydrostatic(double dx) {
+  const double H = 0.5;
+  scenarios::Scenario s = base(dx, 2.0);
+  s.scene = {tank(0.5, 0.7), water(0.5, H)};
+  double umax = 0, verr = 0, perr = 0, flat = 0;
+  sim::Particles last;
+  run(s, [&](double, const sim::IsphSolver&, const sim::Particles& p, const sim::StepReport& r) {
+    umax = r.max_speed;
+    last = p;
+  }, &verr);
+  double top = -1e9, low = 1e9;
+  for (std::size_t i = 0; i < last.size(); ++i)
+    if (last.kind[i] == sim::Kind::Fluid) top = std::max(top, last.position[i].y);
+  for (std::size_t i = 0; i < last.size(); ++i)
+    if (last.kind[i] == sim::Kind::Fluid && last.position[i].y > top - 0.5 * dx) low = std::min(low, last.position[i].y);
+  flat = top - low;
+  for (std::size_t i = 0; i < last.size(); ++i) {
+    if (last.kind[i] != sim::Kind::Fluid) continue;
+    const double d = top - last.position[i].y;
+    if (d < 2.5 * dx) continue;
+    perr = std::max(perr, std::abs(last.pressure[i] - 1000 * 9.81 * d) / (1000 * 9.81 * d));
+  }
+  std::printf("hydrostatic 2D dx=%.4f, t=2 s: max pressure error below two layers %.4f (threshold 0.03); "
+              "max speed %.2e m/s (threshold %.2e); surface spread %.4f m (threshold dx/2 = %.4f)\n",
+              dx, perr, umax, 0.005 * std::sqrt(9.81 * H), flat, 0.5 * dx);
+}
+
+double martin_moyce(int per_a) {
+  const double a = 0.1, scale = std::sqrt(2 * 9.81 / a);
+  scenarios::Scenario s = base(a / per_a, 2.6 / scale);
+  s.scene = {tank(6 * a, 3 * a), water(a, 2 * a)};
+  const double Tref[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.83, 1.98, 2.20, 2.32, 2.51};
+  const double Zref[] = {1.11, 1.22, 1.44, 1.67, 1.89, 2.11, 2.33, 2.56, 2.78, 3.00};
+  std::vector<double> T, Z;
+  std::unique_ptr<sim::GaugeSampler> g;
+  double verr = 0;
+  run(s, [&](double t, const sim::IsphSolver& solver, const sim::Particles& p, const sim::StepReport&) {
+    if (!g) {
+      sim::GaugeDefinition d;
+      d.name = "front";
+      d.kind = sim::GaugeKind::Front;
+      g = std::make_unique<sim::GaugeSampler>(std::vector<sim::GaugeDefinition>{d}, solver.kernel(), s.dx);
+    }
+    T.push_back(t * scale);
+    Z.push_back(g->sample(p, solver.neighbours())[0] / a);
+  }, &verr);
+  double worst = 0;
+  for (int k = 0; k < 10; ++k) {
+    std::size_t i = 0;
+    while (i + 2 < T.size() && T[i + 1] < Tref[k]) ++i;
+    const double z = Z[i] + (Z[i + 1] - Z[i]) * (Tref[k] - T[i]) / (T[i + 1] - T[i]);
+    worst = std::max(worst, std::abs(z - Zref[k]) / Zref[k]);
+  }
+  std::printf("martin_moyce a/dx=%d: max relative front error for T <= 2.5: %.4f (threshold 0.10); "
+              "max interior number-density error %.4f (threshold 0.01)\n", per_a, worst, verr);
+  return worst;
+}
+
+void buchner(double dx) {
+  const double H = 0.6, scale = std::sqrt(9.81 / H);
+  scenarios::Scenario s = base(dx, 6.0 / scale);
+  s.scene = {tank(3.22, 1.8), water(1.2, H)};
+  std::unique_ptr<sim::GaugeSampler> g;
+  double verr = 0, impact = -1, level = 0;
+  int nlevel = 0;
+  run(s, [&](double t, const sim::IsphSolver& solver, const sim::Particles& p, const sim::StepReport&) {
+    if (!g) {
+      sim::GaugeDefinition d;
+      d.name = "P1";
+      d.kind = sim::GaugeKind::Pressure;
+      d.position = {3.22, 0.16, 0};
+      g = std::make_unique<sim::GaugeSampler>(std::vector<sim::GaugeDefinition>{d}, solver.kernel(), s.dx);
+    }
+    const double pn = g->sample(p, solver.neighbours())[0] / (1000 * 9.81 * H);
+    const double T = t * scale;
+    if (impact < 0 && std::isfinite(pn) && pn > 0.1) impact = T;
+    if (T >= 3.0 && T <= 5.5 && std::isfinite(pn)) {
+      level += pn;
+      ++nlevel;
+    }
+  }, &verr);
+  // Measurement (Buchner 2002 via TrixiParticles): p/(ρgH) crosses 0.1 at T ≈ 2.48; mean over T ∈ [3, 5.5] ≈ 0.55.
+  std::printf("buchner dx=%.3f: P1 impact time T=%.3f (measured 2.48, error %.3f, threshold 0.10); "
+              "mean p/(rho g H) on T in [3,5.5] %.3f (measured 0.55, error %.3f, threshold 0.20)\n",
+              dx, impact, std::abs(impact - 2.48) / 2.48, nlevel ? level / nlevel : NAN,
+              std::abs(level / std::max(nlevel, 1) - 0.55) / 0.55);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto want = [&](const char* name) {
+    if (argc < 2) return true;
+    for (int i = 1; i < argc; ++i)
+      if (std::strcmp(argv[i], name) == 0) return true;
+    return false;
+  };
+  if (want("hydrostatic")) hydrostatic(0.025);
+  if (want("martin_moyce")) {
+    const double e1 = martin_moyce(20), e2 = martin_moyce(40);
+    std::printf("martin_moyce convergence: error at dx/2 %s error at dx (%.4f vs %.4f)\n", e2 < e1 ? "<" : ">=", e2, e1);
+  }
+  if (want("buchner")) buchner(0.02);
+  return 0;
+}
