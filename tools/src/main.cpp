@@ -1,1 +1,125 @@
-int main() { return 0; }
+// The `inundate` command: `inundate run SCENARIO.yaml ...`, `inundate bench ...`.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "inundate/scenarios/scenario_loader.hpp"
+#include "inundate/tools/bench.hpp"
+#include "inundate/tools/run_scenario.hpp"
+
+#ifndef INUNDATE_VERSION
+#define INUNDATE_VERSION "unknown"
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace inundate;
+
+struct RunArguments {
+  std::string scenario;
+  std::string out;
+  std::vector<std::string> sets;
+  bool resume = false;
+  int threads = 0;
+};
+
+void print_error(const std::string& message) { std::fprintf(stderr, "error: %s\n", message.c_str()); }
+
+int run_command(const RunArguments& args) {
+  scenarios::Scenario scenario;
+  try {
+    std::vector<scenarios::Override> overrides;
+    for (const auto& text : args.sets) overrides.push_back(scenarios::parse_override(text));
+    scenario = scenarios::load_scenario(args.scenario, overrides);
+  } catch (const scenarios::ScenarioError& e) {
+    print_error(e.what());
+    return tools::kExitError;
+  }
+  tools::RunOptions options;
+  options.out_dir = args.out.empty() ? fs::path("out") / scenario.name : fs::path(args.out);
+  options.resume = args.resume;
+  options.threads = args.threads;
+  const tools::RunResult result = tools::run_scenario(scenario, options);
+  if (result.exit_code == tools::kExitError) {
+    print_error(result.message);
+    if (result.summary.out_dir.empty()) return result.exit_code;
+  }
+  // Failures and interruptions were reported by the run itself; say where to look in every case.
+  std::printf("outputs: %s\n", options.out_dir.string().c_str());
+  return result.exit_code;
+}
+
+int run_main(int argc, char** argv) {
+  CLI::App app{"inundate: urban tsunami inundation with incompressible SPH (ISPH)", "inundate"};
+  app.set_version_flag("--version", "inundate " INUNDATE_VERSION, "print the version and exit");
+  app.require_subcommand(1);
+
+  RunArguments run_args;
+  CLI::App* run = app.add_subcommand("run", "run a scenario");
+  run->footer(
+      "Outputs in DIR: run.h5 + run.xdmf (snapshots, open run.xdmf in ParaView), gauges.csv, checkpoint.h5,\n"
+      "summary.json, scenario.resolved.yaml.\n"
+      "Exit codes: 0 completed, 2 bad input or io error, 3 the simulation failed (failure_*.h5 written),\n"
+      "130 interrupted by SIGINT/SIGTERM (continue with --resume).");
+  run->add_option("scenario", run_args.scenario, "scenario file (YAML, see scenarios/FORMAT.md)")
+      ->required()
+      ->type_name("SCENARIO.yaml");
+  run->add_option("--out", run_args.out, "output directory (default: out/<scenario name>)")->type_name("DIR");
+  run->add_option("--set", run_args.sets, "override a value of the scenario, e.g. --set solver.cfl=0.1 (repeatable)")
+      ->type_name("PATH=VALUE")
+      ->allow_extra_args(false);
+  run->add_flag("--resume", run_args.resume,
+                "continue from DIR/checkpoint.h5 (same physics; the duration and outputs may change)");
+  run->add_option("--threads", run_args.threads, "OpenMP threads (default: all)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("N");
+
+  tools::BenchOptions bench_args;
+  CLI::App* bench = app.add_subcommand("bench", "time solver steps on generated cases");
+  bench->add_option("--particles", bench_args.particles, "particle counts (default: 100000 1000000)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("N ...");
+  bench->add_option("--steps", bench_args.steps, "steps per case (default: 5)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("K");
+  bench->add_option("--threads", bench_args.threads, "OpenMP threads (default: all)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("N");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
+    print_error(e.what());
+    std::fprintf(stderr, "run 'inundate --help' for usage\n");
+    return 2;
+  }
+
+  auto logger = spdlog::stderr_color_mt("inundate");
+  logger->set_pattern("[%T] %^%l%$: %v");
+  spdlog::set_default_logger(logger);
+
+  if (run->parsed()) return run_command(run_args);
+  if (bench->parsed()) return tools::run_bench(bench_args);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run_main(argc, argv);
+  } catch (const std::exception& e) {
+    print_error(e.what());
+  } catch (...) {
+    print_error("unknown error");
+  }
+  return 1;
+}

@@ -1,0 +1,501 @@
+#include "inundate/tools/run_scenario.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <csignal>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+#include "inundate/geometry/seed_particles.hpp"
+#include "inundate/scenarios/scenario_loader.hpp"
+#include "inundate/simulation/gauges.hpp"
+#include "inundate/simulation/io/checkpoint.hpp"
+#include "inundate/simulation/io/particle_dump.hpp"
+#include "inundate/simulation/io/snapshot_file.hpp"
+#include "inundate/simulation/isph/isph_solver.hpp"
+#include "inundate/simulation/neighbours.hpp"
+#include "inundate/tools/gauge_log.hpp"
+#include "inundate/tools/interrupt.hpp"
+#include "inundate/tools/scenario_hash.hpp"
+#include "inundate/tools/solver_setup.hpp"
+
+namespace inundate::tools {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kSnapshotSlack = 1e-12;  // s: a snapshot is due when time >= next - slack
+constexpr double kEndFraction = 1e-12;    // the run ends when less than this fraction of the duration is left
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string g6(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+// Adds the wall time of its scope to `seconds`.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& seconds) : seconds_(seconds), t0_(Clock::now()) {}
+  ~ScopedTimer() { seconds_ += seconds_since(t0_); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& seconds_;
+  Clock::time_point t0_;
+};
+
+struct OutputPaths {
+  explicit OutputPaths(const fs::path& d)
+      : dir(d),
+        resolved(d / "scenario.resolved.yaml"),
+        run_h5(d / "run.h5"),
+        checkpoint(d / "checkpoint.h5"),
+        gauges(d / "gauges.csv"),
+        summary(d / "summary.json"),
+        failure_particles(d / "failure_particles.h5"),
+        failure_state(d / "failure_state.h5") {}
+  fs::path dir, resolved, run_h5, checkpoint, gauges, summary, failure_particles, failure_state;
+};
+
+enum class Status { Completed, Failed, Interrupted };
+
+const char* status_name(Status s) {
+  switch (s) {
+    case Status::Completed: return "completed";
+    case Status::Interrupted: return "interrupted";
+    case Status::Failed: break;
+  }
+  return "failed";
+}
+
+class Run {
+ public:
+  Run(const scenarios::Scenario& scenario, const RunOptions& options)
+      : scenario_(scenario),
+        options_(options),
+        paths_(options.out_dir),
+        progress_(scenario.duration,
+                  scenario.outputs.snapshot_interval > 0.0 ? scenario.outputs.snapshot_interval
+                                                           : 0.1 * scenario.duration,
+                  options.progress_bar, options.log) {}
+
+  RunResult execute();
+
+ private:
+  void seed_and_build_solver();
+  void start_fresh();
+  void start_resumed();
+  Status advance();
+  void finish_completed();
+  void finish_interrupted();
+  void finish_failed(const sim::SimulationFailure& failure);
+  void record_step(const sim::StepReport& report, double dt, bool shortened);
+  void write_snapshot();
+  void sample_gauges(const sim::NeighbourList& list);
+  void fill_summary(Status status, const std::string& message);
+  void collect_gauges(RunResult& result);
+
+  const scenarios::Scenario& scenario_;
+  const RunOptions& options_;
+  OutputPaths paths_;
+  ProgressReporter progress_;
+  Clock::time_point session_start_ = Clock::now();
+
+  std::string hash_;
+  geometry::SeedResult seed_;
+  sim::Particles& particles_ = seed_.particles;
+  sim::RunState state_;
+  std::unique_ptr<sim::IsphSolver> solver_;
+  std::unique_ptr<sim::GaugeSampler> sampler_;
+  std::vector<std::string> gauge_names_;
+  std::string pressure_solver_name_;
+  std::optional<sim::io::SnapshotFile> snapshots_;
+  GaugeLog gauges_;
+  double last_snapshot_time_ = kNaN;
+  // The state before the step that was shortened to land on the duration: the checkpoint at the end.
+  std::optional<std::pair<sim::Particles, sim::RunState>> resume_point_;
+  bool resumed_ = false;
+  double resumed_from_time_ = 0.0;
+  std::int64_t resumed_from_step_ = 0;
+  double previous_sessions_ = 0.0;  // phase times restored from the checkpoint
+  bool outputs_started_ = false;
+  RunSummary summary_;
+  sim::io::Checkpoint checkpoint_;  // the one resumed from (particles moved out)
+};
+
+RunResult Run::execute() {
+  RunResult result;
+  InterruptGuard interrupt_guard;
+  try {
+    hash_ = scenario_hash(scenario_);
+    if (options_.threads > 0) omp_set_num_threads(options_.threads);
+    if (options_.resume) {
+      start_resumed();
+    } else {
+      start_fresh();
+    }
+
+    progress_.start(state_.time);
+    Status status = Status::Completed;
+    std::string message;
+    try {
+      status = advance();
+    } catch (const sim::SimulationFailure& failure) {
+      status = Status::Failed;
+      finish_failed(failure);
+    }
+    if (status == Status::Completed) finish_completed();
+    if (status == Status::Interrupted) finish_interrupted();
+    if (snapshots_) {
+      ScopedTimer timer(state_.stats.times.output);
+      snapshots_->close();
+    }
+
+    message = summary_.message;
+    fill_summary(status, message);
+    write_summary(paths_.summary, summary_);
+    progress_.print_summary(summary_);
+    result.exit_code = status == Status::Completed ? kExitCompleted
+                       : status == Status::Failed  ? kExitFailed
+                                                   : kExitInterrupted;
+    result.message = message;
+  } catch (const std::exception& e) {
+    progress_.finish();
+    result.exit_code = kExitError;
+    result.message = e.what();
+    if (outputs_started_) {
+      try {
+        fill_summary(Status::Failed, result.message);
+        write_summary(paths_.summary, summary_);
+      } catch (const std::exception&) {
+        // The summary is best effort here: the disk may be full.
+      }
+    }
+  } catch (...) {
+    progress_.finish();
+    result.exit_code = kExitError;
+    result.message = "unknown error";
+  }
+  result.summary = summary_;
+  if (outputs_started_) collect_gauges(result);
+  return result;
+}
+
+void Run::seed_and_build_solver() {
+  seed_ = geometry::seed_particles(scenario_);
+  const sim::IsphConfig config = make_isph_config(scenario_, seed_);
+  auto pressure_solver = sim::make_pressure_solver(sim::PressureSolverType::BiCGStabJacobi);
+  pressure_solver_name_ = pressure_solver->name();
+  solver_ = std::make_unique<sim::IsphSolver>(config, std::move(pressure_solver));
+  auto gauges = make_gauges(scenario_);
+  for (const auto& g : gauges) gauge_names_.push_back(g.name);
+  sampler_ = std::make_unique<sim::GaugeSampler>(std::move(gauges), solver_->kernel(), scenario_.dx);
+}
+
+void Run::start_fresh() {
+  seed_and_build_solver();
+  fs::create_directories(paths_.dir);
+  // Files of an earlier run in the same directory would contradict this one.
+  for (const fs::path& stale : {paths_.checkpoint, paths_.failure_particles, paths_.failure_state,
+                                fs::path(paths_.failure_particles).replace_extension(".xdmf")}) {
+    std::error_code ec;
+    fs::remove(stale, ec);
+  }
+  state_ = sim::RunState{};
+  const double si = scenario_.outputs.snapshot_interval;
+  state_.next_snapshot_time = si > 0.0 ? si : kInf;
+
+  outputs_started_ = true;
+  ScopedTimer timer(state_.stats.times.output);
+  write_file_atomically(paths_.resolved, scenarios::to_yaml(scenario_));
+  snapshots_.emplace(paths_.run_h5, 0);
+  write_snapshot();
+  gauges_ = GaugeLog::create(paths_.gauges, gauge_names_);
+  // No step yet, so no neighbour list from the solver: build one of the initial positions.
+  const double support = solver_->kernel().support();
+  sim::NeighbourList list;
+  const sim::CellGrid grid = sim::build_cell_grid(particles_.position, support, scenario_.dimension);
+  sim::build_neighbour_list(particles_.position, grid, support, scenario_.dimension, list);
+  sample_gauges(list);
+
+  const int threads = omp_get_max_threads();
+  progress_.info(scenario_.name + ": " + std::to_string(scenario_.dimension) + "D, " +
+                 std::to_string(particles_.size()) + " particles (" +
+                 std::to_string(particles_.count(sim::Kind::Fluid)) + " fluid, " +
+                 std::to_string(particles_.count(sim::Kind::Wall)) + " wall, " +
+                 std::to_string(particles_.count(sim::Kind::Dummy)) + " dummy), dx " + g6(scenario_.dx) +
+                 " m, duration " + g6(scenario_.duration) + " s, " + std::to_string(threads) + " thread" +
+                 (threads == 1 ? "" : "s") + "; outputs in " + paths_.dir.string());
+}
+
+void Run::start_resumed() {
+  // Everything that can refuse the resume comes before anything is written.
+  if (!fs::exists(paths_.checkpoint))
+    throw std::runtime_error("no checkpoint.h5 in " + paths_.dir.string() + " to resume from");
+  checkpoint_ = sim::io::read_checkpoint(paths_.checkpoint);
+  if (checkpoint_.scenario_hash != hash_)
+    throw std::runtime_error("cannot resume from " + paths_.checkpoint.string() + ": it was written for scenario hash " +
+                             checkpoint_.scenario_hash + " but this scenario has hash " + hash_ +
+                             ": the physics changed (on --resume only the duration and outputs may change); "
+                             "run without --resume to start afresh");
+  seed_and_build_solver();
+  if (checkpoint_.particles.size() != particles_.size() || checkpoint_.particles.dimension != scenario_.dimension)
+    throw std::runtime_error("cannot resume from " + paths_.checkpoint.string() + ": it holds " +
+                             std::to_string(checkpoint_.particles.size()) + " particles in " +
+                             std::to_string(checkpoint_.particles.dimension) + "D, the scenario seeds " +
+                             std::to_string(particles_.size()) + " in " + std::to_string(scenario_.dimension) + "D");
+  particles_ = std::move(checkpoint_.particles);
+  state_ = checkpoint_.state;
+  resumed_ = true;
+  resumed_from_time_ = state_.time;
+  resumed_from_step_ = state_.step;
+  const sim::PhaseTimes& t = state_.stats.times;
+  previous_sessions_ = t.neighbours + t.ppe_assembly + t.ppe_solve + t.other + t.output;
+
+  bool gauges_created = false;
+  std::size_t gauges_dropped = 0;
+  {
+    ScopedTimer timer(state_.stats.times.output);
+    gauges_ = GaugeLog::resume(paths_.gauges, gauge_names_, state_.time, gauges_created, gauges_dropped);
+    outputs_started_ = true;
+    snapshots_.emplace(paths_.run_h5, state_.snapshot_count);
+    write_file_atomically(paths_.resolved, scenarios::to_yaml(scenario_));
+  }
+  if (!snapshots_->snapshots().empty() && snapshots_->snapshots().back().index == state_.snapshot_count - 1)
+    last_snapshot_time_ = snapshots_->snapshots().back().time;
+
+  // Another snapshot interval than before: the next snapshot is the next multiple of the new one.
+  const double si = scenario_.outputs.snapshot_interval;
+  double& next = state_.next_snapshot_time;
+  if (!(si > 0.0)) {
+    next = kInf;
+  } else if (!(next > state_.time - kSnapshotSlack && next <= state_.time + si * (1.0 + 1e-9) + kSnapshotSlack)) {
+    next = si * (std::floor((state_.time + kSnapshotSlack) / si) + 1.0);
+  }
+
+  progress_.info("resuming " + scenario_.name + " from " + paths_.checkpoint.string() + " at t=" + g6(state_.time) +
+                 " s, step " + std::to_string(state_.step) + ", to t=" + g6(scenario_.duration) + " s on " +
+                 std::to_string(omp_get_max_threads()) + " thread(s)");
+  if (gauges_created)
+    progress_.warn(paths_.gauges.string() + " was missing: started a new one, without the rows before t=" +
+                   g6(state_.time) + " s");
+  else if (gauges_dropped > 0)
+    progress_.info("dropped " + std::to_string(gauges_dropped) + " row(s) after t=" + g6(state_.time) + " s from " +
+                   paths_.gauges.string());
+  if (state_.time >= scenario_.duration * (1.0 - kEndFraction))
+    progress_.warn("the checkpoint is at t=" + g6(state_.time) + " s, not before the duration " +
+                   g6(scenario_.duration) + " s: nothing to do");
+}
+
+Status Run::advance() {
+  const double duration = scenario_.duration;
+  const double gi = scenario_.outputs.gauge_interval;
+  const double si = scenario_.outputs.snapshot_interval;
+  const int ci = scenario_.outputs.checkpoint_interval;
+  while (true) {
+    const double remaining = duration - state_.time;
+    if (remaining < kEndFraction * duration) return Status::Completed;
+    if (interrupt_requested()) return Status::Interrupted;
+
+    const double stable = solver_->stable_time_step(particles_);
+    const bool last = stable >= remaining;
+    const double dt = last ? remaining : stable;
+    if (last) resume_point_.emplace(particles_, state_);
+
+    const sim::StepReport report = solver_->step(particles_, dt, state_.step, state_.stats.times);
+    const double previous_time = state_.time;
+    state_.time = last ? duration : state_.time + dt;
+    ++state_.step;
+    state_.dt = dt;
+    record_step(report, dt, last && dt < stable);
+
+    {
+      ScopedTimer timer(state_.stats.times.output);
+      // Decided from the times alone (no counters), so that a resumed run samples at the same steps.
+      if (gi <= 0.0 || std::floor(state_.time / gi) > std::floor(previous_time / gi))
+        sample_gauges(solver_->neighbours());
+      if (si > 0.0 && state_.time >= state_.next_snapshot_time - kSnapshotSlack) {
+        write_snapshot();
+        while (state_.next_snapshot_time <= state_.time + kSnapshotSlack) state_.next_snapshot_time += si;
+      }
+      if (!last && ci > 0 && state_.step % ci == 0) {
+        gauges_.flush();
+        sim::io::write_checkpoint(paths_.checkpoint, particles_, state_, hash_);
+      }
+    }
+    progress_.update({state_.time, state_.step, dt, report.ppe_iterations});
+  }
+}
+
+void Run::record_step(const sim::StepReport& report, double dt, bool shortened) {
+  sim::RunStatistics& s = state_.stats;
+  ++s.steps;
+  s.ppe_iterations_total += report.ppe_iterations;
+  s.ppe_iterations_max = std::max<std::int64_t>(s.ppe_iterations_max, report.ppe_iterations);
+  s.ppe_residual_max = std::max(s.ppe_residual_max, report.ppe_residual);
+  if (!shortened) {  // the last step, cut to land on the duration, says nothing about stability
+    s.dt_min = std::min(s.dt_min, dt);
+    s.dt_max = std::max(s.dt_max, dt);
+  }
+  s.volume_error_max = std::max(s.volume_error_max, report.volume_error);
+  s.volume_error_last = report.volume_error;
+}
+
+void Run::write_snapshot() {
+  snapshots_->write(particles_, state_.time, state_.snapshot_count);
+  ++state_.snapshot_count;
+  last_snapshot_time_ = state_.time;
+}
+
+void Run::sample_gauges(const sim::NeighbourList& list) {
+  gauges_.append(state_.time, sampler_->sample(particles_, list));
+}
+
+void Run::finish_completed() {
+  ScopedTimer timer(state_.stats.times.output);
+  if (!(last_snapshot_time_ == state_.time)) write_snapshot();
+  gauges_.flush();
+  if (resume_point_)
+    sim::io::write_checkpoint(paths_.checkpoint, resume_point_->first, resume_point_->second, hash_);
+  else
+    sim::io::write_checkpoint(paths_.checkpoint, particles_, state_, hash_);
+}
+
+void Run::finish_interrupted() {
+  {
+    ScopedTimer timer(state_.stats.times.output);
+    gauges_.flush();
+    sim::io::write_checkpoint(paths_.checkpoint, particles_, state_, hash_);
+  }
+  const int sig = interrupt_signal();
+  summary_.message = std::string("interrupted") + (sig == SIGTERM ? " by SIGTERM" : sig == SIGINT ? " by SIGINT" : "") +
+                     " at t=" + g6(state_.time) + " s, step " + std::to_string(state_.step) + "; " +
+                     paths_.checkpoint.string() + " written: continue with --resume";
+  progress_.warn(summary_.message);
+}
+
+void Run::finish_failed(const sim::SimulationFailure& failure) {
+  // The solver left the particles as they were before the failing step: the last good state.
+  std::string message = "simulation failed at t=" + g6(state_.time) + " s, step " + std::to_string(state_.step) +
+                        ": " + failure.what();
+  std::string files;
+  {
+    ScopedTimer timer(state_.stats.times.output);
+    try {
+      sim::io::write_particle_dump(paths_.failure_particles, particles_, failure.offending(), state_.time,
+                                   failure.what());
+      summary_.failure_particles_file = paths_.failure_particles.filename().string();
+      summary_.offending_particles = static_cast<std::int64_t>(failure.offending().size());
+      files += "; offending particles (" + std::to_string(failure.offending().size()) + ") in " +
+               paths_.failure_particles.string();
+    } catch (const std::exception& e) {
+      files += "; could not write the offending particles: " + std::string(e.what());
+    }
+    try {
+      if (!(last_snapshot_time_ == state_.time)) write_snapshot();
+    } catch (const std::exception& e) {
+      files += "; could not write the last good state to run.h5: " + std::string(e.what());
+    }
+    try {
+      sim::io::write_checkpoint(paths_.failure_state, particles_, state_, hash_);
+      summary_.failure_state_file = paths_.failure_state.filename().string();
+      files += ", last good state in " + paths_.failure_state.string();
+    } catch (const std::exception& e) {
+      files += "; could not write the last good state: " + std::string(e.what());
+    }
+    try {
+      gauges_.flush();
+    } catch (const std::exception& e) {
+      files += "; " + std::string(e.what());
+    }
+  }
+  summary_.message = message + files;
+  progress_.error(summary_.message);
+}
+
+void Run::fill_summary(Status status, const std::string& message) {
+  RunSummary& s = summary_;
+  s.scenario = scenario_.name;
+  s.scenario_file = scenario_.source_file;
+  s.scenario_hash = hash_;
+  s.status = status_name(status);
+  s.message = message;
+  s.dimension = scenario_.dimension;
+  s.duration = scenario_.duration;
+  s.simulated_time = state_.time;
+  s.steps = state_.step;
+  s.resumed = resumed_;
+  s.resumed_from_time = resumed_from_time_;
+  s.resumed_from_step = resumed_from_step_;
+  s.threads = omp_get_max_threads();
+  s.pressure_solver = pressure_solver_name_;
+  s.particles_total = static_cast<std::int64_t>(particles_.size());
+  s.fluid = static_cast<std::int64_t>(particles_.count(sim::Kind::Fluid));
+  s.wall = static_cast<std::int64_t>(particles_.count(sim::Kind::Wall));
+  s.dummy = static_cast<std::int64_t>(particles_.count(sim::Kind::Dummy));
+  s.body = static_cast<std::int64_t>(particles_.count(sim::Kind::Body));
+  const sim::RunStatistics& st = state_.stats;
+  s.times = st.times;
+  s.wall_time_session = seconds_since(session_start_);
+  s.wall_time_total = previous_sessions_ + s.wall_time_session;
+  s.ppe_iterations_mean = st.steps > 0 ? static_cast<double>(st.ppe_iterations_total) / st.steps : kNaN;
+  s.ppe_iterations_max = st.ppe_iterations_max;
+  s.ppe_residual_max = st.ppe_residual_max;
+  if (st.dt_max > 0.0) {
+    s.dt_min = st.dt_min;
+    s.dt_max = st.dt_max;
+  } else {  // only the shortened last step (or none)
+    s.dt_min = s.dt_max = st.steps > 0 ? state_.dt : kNaN;
+  }
+  s.volume_error_max = st.volume_error_max;
+  s.volume_error_final = st.volume_error_last;
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(paths_.dir, ec);
+  s.out_dir = (ec ? paths_.dir : absolute).lexically_normal().string();
+  s.snapshots = state_.snapshot_count;
+  s.checkpoint_written = fs::exists(paths_.checkpoint, ec);
+}
+
+void Run::collect_gauges(RunResult& result) {
+  try {
+    GaugeTable table = read_gauge_table(paths_.gauges);
+    result.gauge_names = std::move(table.names);
+    result.gauge_rows = std::move(table.rows);
+  } catch (const std::exception& e) {
+    if (result.exit_code != kExitError) progress_.warn(e.what());
+  }
+}
+
+}  // namespace
+
+RunResult run_scenario(const scenarios::Scenario& scenario, const RunOptions& options) {
+  try {
+    Run run(scenario, options);
+    return run.execute();
+  } catch (const std::exception& e) {
+    RunResult result;
+    result.exit_code = kExitError;
+    result.message = e.what();
+    return result;
+  } catch (...) {
+    RunResult result;
+    result.exit_code = kExitError;
+    result.message = "unknown error";
+    return result;
+  }
+}
+
+}  // namespace inundate::tools
