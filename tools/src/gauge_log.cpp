@@ -107,7 +107,10 @@ RawFile read_raw(const std::filesystem::path& path) {
 
 std::string join_names(const std::vector<std::string>& names) {
   std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += names[i];
+  }
   return names.empty() ? "no gauges" : out;
 }
 
@@ -115,7 +118,10 @@ std::string join_names(const std::vector<std::string>& names) {
 
 std::string gauge_header_line(const std::vector<std::string>& names) {
   std::string line = "time";
-  for (const auto& n : names) line += "," + quote_if_needed(n);
+  for (const auto& n : names) {
+    line += ',';
+    line += quote_if_needed(n);
+  }
   return line;
 }
 

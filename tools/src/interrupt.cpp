@@ -31,6 +31,9 @@ InterruptGuard::InterruptGuard() {
   action.sa_flags = 0;  // no SA_RESTART needed: the loop polls the flag between steps
   sigaction(SIGINT, &action, &g_previous_int);
   sigaction(SIGTERM, &action, &g_previous_term);
+  // A signal ignored when we started (nohup, a background job of a script) stays ignored.
+  if (g_previous_int.sa_handler == SIG_IGN) sigaction(SIGINT, &g_previous_int, nullptr);
+  if (g_previous_term.sa_handler == SIG_IGN) sigaction(SIGTERM, &g_previous_term, nullptr);
 }
 
 InterruptGuard::~InterruptGuard() {

@@ -150,7 +150,6 @@ RunResult Run::execute() {
 
     progress_.start(state_.time);
     Status status = Status::Completed;
-    std::string message;
     try {
       status = advance();
     } catch (const sim::SimulationFailure& failure) {
@@ -164,7 +163,7 @@ RunResult Run::execute() {
       snapshots_->close();
     }
 
-    message = summary_.message;
+    const std::string message = summary_.message;  // set by finish_failed / finish_interrupted
     fill_summary(status, message);
     write_summary(paths_.summary, summary_);
     progress_.print_summary(summary_);
@@ -311,6 +310,8 @@ Status Run::advance() {
     if (interrupt_requested()) return Status::Interrupted;
 
     const double stable = solver_->stable_time_step(particles_);
+    if (!(stable > 0.0) || !std::isfinite(stable))
+      throw sim::SimulationFailure("the stable time step is " + g6(stable) + " s (expected a positive number)", {});
     const bool last = stable >= remaining;
     const double dt = last ? remaining : stable;
     if (last) resume_point_.emplace(particles_, state_);

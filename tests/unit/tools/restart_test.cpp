@@ -28,7 +28,9 @@ void expect_same_particles(const fs::path& a, const fs::path& b, bool same_outpu
   const auto y = sim::io::read_checkpoint(b);
   EXPECT_EQ(x.state.time, y.state.time);
   EXPECT_EQ(x.state.step, y.state.step);
-  if (same_outputs) EXPECT_EQ(x.state.snapshot_count, y.state.snapshot_count);
+  if (same_outputs) {
+    EXPECT_EQ(x.state.snapshot_count, y.state.snapshot_count);
+  }
   EXPECT_EQ(x.state.stats.ppe_iterations_total, y.state.stats.ppe_iterations_total);
   EXPECT_EQ(x.scenario_hash, y.scenario_hash);
   const auto& p = x.particles;
@@ -43,13 +45,14 @@ void expect_same_particles(const fs::path& a, const fs::path& b, bool same_outpu
   EXPECT_TRUE(same_bytes(p.body, q.body)) << "body";
 }
 
-// The final snapshots (index `last`) hold the same bytes.
-void expect_same_final_snapshot(const fs::path& a, const fs::path& b, int last) {
-  char group[32];
-  std::snprintf(group, sizeof group, "/snapshots/%06d/", last);
+// Snapshot `index_a` of run directory `a` holds the same bytes as snapshot `index_b` of `b`.
+void expect_same_snapshot(const fs::path& a, int index_a, const fs::path& b, int index_b) {
+  char group_a[32], group_b[32];
+  std::snprintf(group_a, sizeof group_a, "/snapshots/%06d/", index_a);
+  std::snprintf(group_b, sizeof group_b, "/snapshots/%06d/", index_b);
   for (const char* field : {"position", "velocity", "pressure", "id"}) {
-    const auto x = read_dataset_bytes(a / "run.h5", group + std::string(field));
-    const auto y = read_dataset_bytes(b / "run.h5", group + std::string(field));
+    const auto x = read_dataset_bytes(a / "run.h5", group_a + std::string(field));
+    const auto y = read_dataset_bytes(b / "run.h5", group_b + std::string(field));
     EXPECT_FALSE(x.empty()) << field;
     EXPECT_EQ(x, y) << field;
   }
@@ -92,7 +95,8 @@ TEST_F(Restart, HalfThenResumeToFullIsBitwiseTheUninterruptedRun) {
   expect_same_particles(full_->path() / "checkpoint.h5", dir / "checkpoint.h5");
   EXPECT_EQ(read_text(dir / "gauges.csv"), read_text(full_->path() / "gauges.csv"));
   EXPECT_EQ(resumed.summary.snapshots, full_snapshots_);
-  expect_same_final_snapshot(full_->path(), dir.path(), static_cast<int>(full_snapshots_) - 1);
+  expect_same_snapshot(full_->path(), static_cast<int>(full_snapshots_) - 1, dir.path(),
+                       static_cast<int>(full_snapshots_) - 1);
   // All rows, those from before the resume included.
   EXPECT_EQ(resumed.gauge_rows.size(), static_cast<std::size_t>(resumed.summary.steps) + 1);
   const auto j = nlohmann::json::parse(read_text(dir / "summary.json"));
@@ -127,11 +131,28 @@ TEST_F(Restart, SigintThenResumeIsBitwiseTheUninterruptedRun) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.message;
   expect_same_particles(full_->path() / "checkpoint.h5", dir / "checkpoint.h5");
   EXPECT_EQ(read_text(dir / "gauges.csv"), read_text(full_->path() / "gauges.csv"));
-  expect_same_final_snapshot(full_->path(), dir.path(), static_cast<int>(full_snapshots_) - 1);
+  expect_same_snapshot(full_->path(), static_cast<int>(full_snapshots_) - 1, dir.path(),
+                       static_cast<int>(full_snapshots_) - 1);
 }
 
-// Resuming with other output intervals is not yet verified to be bitwise (a test of it failed; see the issue note).
-
+TEST_F(Restart, ResumeMayChangeOutputIntervals) {
+  TempDir dir;
+  // First half without periodic checkpoints or snapshots, then the usual outputs.
+  const auto half = run_scenario(tiny_scenario({"duration=0.025", "outputs.checkpoint_interval=0",
+                                                "outputs.snapshot_interval=0"}),
+                                 quiet_options(dir.path()));
+  ASSERT_EQ(half.exit_code, 0) << half.message;
+  auto options = quiet_options(dir.path());
+  options.resume = true;
+  const auto resumed = run_scenario(tiny_scenario(), options);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.message;
+  // The particles and gauges are those of the uninterrupted run; only the snapshot series differs.
+  expect_same_particles(full_->path() / "checkpoint.h5", dir / "checkpoint.h5", false);
+  EXPECT_EQ(read_text(dir / "gauges.csv"), read_text(full_->path() / "gauges.csv"));
+  // t = 0 from the first half, then from the resume on every 0.01 s (0.03, 0.04) and the end.
+  EXPECT_EQ(resumed.summary.snapshots, 4);
+  expect_same_snapshot(full_->path(), static_cast<int>(full_snapshots_) - 1, dir.path(), 3);  // the final states
+}
 
 TEST_F(Restart, OtherPhysicsIsRefusedAndTouchesNothing) {
   const std::vector<std::string> files = {"checkpoint.h5", "summary.json", "gauges.csv", "run.h5", "run.xdmf",

@@ -1,5 +1,6 @@
 #pragma once
-// `inundate bench`: timing of solver steps on generated cases of given sizes.
+// `inundate bench`: a 3D dam break at chosen particle counts, a few steps each; prints time per step by phase,
+// PPE iterations, neighbour pairs per second and memory per particle. Figures, never a pass/fail.
 #include <vector>
 
 namespace inundate::tools {
@@ -10,7 +11,6 @@ struct BenchOptions {
   int threads = 0;
 };
 
-// Returns the process exit code.
 int run_bench(const BenchOptions& options);
 
 }  // namespace inundate::tools

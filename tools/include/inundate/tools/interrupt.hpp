@@ -7,8 +7,9 @@
 namespace inundate::tools {
 
 // Installs handlers for SIGINT and SIGTERM and clears any earlier request; the destructor puts the
-// previous handlers back. A second signal while a request is pending gets the default action (the
-// process ends at once), so a run that does not stop can still be killed with a second Ctrl-C.
+// previous handlers back. A signal that was ignored at that point (nohup, a background job of a script)
+// stays ignored. A second signal while a request is pending gets the default action (the process ends at
+// once), so a run that does not stop can still be killed with a second Ctrl-C.
 class InterruptGuard {
  public:
   InterruptGuard();
