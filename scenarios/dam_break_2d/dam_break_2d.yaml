@@ -11,7 +11,7 @@ fluid:
   kinematic_viscosity: 1.0e-6
 solver:
   kernel: wendland_c2
-  h_over_dx: 1.2
+  h_over_dx: 1.3
   cfl: 0.2
   alpha: 0.01
 outputs:

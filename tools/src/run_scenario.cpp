@@ -312,16 +312,20 @@ Status Run::advance() {
     const double stable = solver_->stable_time_step(particles_);
     if (!(stable > 0.0) || !std::isfinite(stable))
       throw sim::SimulationFailure("the stable time step is " + g6(stable) + " s (expected a positive number)", {});
+    // The run ends on `duration` without a sliver of a step: the PPE source scales with 1/Δt², so a tiny last
+    // step would kick the pressure. When less than two stable steps remain, the rest is split in halves.
     const bool last = stable >= remaining;
-    const double dt = last ? remaining : stable;
-    if (last) resume_point_.emplace(particles_, state_);
+    const bool ending = remaining < 2.0 * stable;
+    const double dt = last ? remaining : (ending ? 0.5 * remaining : stable);
+    // A longer run would not take these end steps: the final checkpoint is the state before the first of them.
+    if (ending && !resume_point_) resume_point_.emplace(particles_, state_);
 
     const sim::StepReport report = solver_->step(particles_, dt, state_.step, state_.stats.times);
     const double previous_time = state_.time;
     state_.time = last ? duration : state_.time + dt;
     ++state_.step;
     state_.dt = dt;
-    record_step(report, dt, last && dt < stable);
+    record_step(report, dt, dt < stable);
 
     {
       ScopedTimer timer(state_.stats.times.output);

@@ -84,9 +84,9 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
         }
       }
       value[upper[r]] = -diagonal_sum;
-      // Near the free surface the kernel support is truncated and n_i < n0 says nothing about
-      // compression: there the source is the divergence-free one alone.
-      const double rho_n = surface[i] == 0 ? rho0 * n[i] / c.n0 : rho0;
+      // Every unknown fluid particle, those just below the surface included: if the free-surface row lifts
+      // off, the density deficit of the row below lowers its pressure and pulls the surface back.
+      const double rho_n = rho0 * n[i] / c.n0;
       const double source = (rho0 + alpha * rho_n) / dt * div[i] + alpha * (rho0 - rho_n) / (dt * dt);
       s.rhs[r] = -source;
     } else {

@@ -34,7 +34,7 @@ TEST(RoundTrip, WithOverrides) {
 TEST(RoundTrip, OutputHasEveryDefault) {
   const std::string text = to_yaml(parse_scenario(testing::minimal_2d(), "m.yaml"));
   for (const char* key :
-       {"gravity: [0, -9.81]", "density: 1000", "kinematic_viscosity: 1e-06", "kernel: wendland_c2", "h_over_dx: 1.2",
+       {"gravity: [0, -9.81]", "density: 1000", "kinematic_viscosity: 1e-06", "kernel: wendland_c2", "h_over_dx: 1.3",
         "ppe_max_iterations: 1000", "shifting: true", "reorder_interval: 20", "snapshot_interval: 0.05",
         "checkpoint_interval: 200", "gauge_interval: 0", "velocity: [0, 0]", "translation: [0, 0]", "rotation: 0"}) {
     EXPECT_NE(text.find(key), std::string::npos) << key << " not in\n" << text;

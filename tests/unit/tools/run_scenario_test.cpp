@@ -143,10 +143,13 @@ TEST_F(TinyDamBreak, ResolvedScenarioReadsBack) {
   EXPECT_EQ(scenarios::to_yaml(scenarios::parse_scenario(text, "resolved.yaml")), text);
 }
 
-TEST_F(TinyDamBreak, FinalCheckpointIsTheStateBeforeTheShortenedLastStep) {
+// The run ends with one shortened step, or two halves when less than two stable steps remain; the final
+// checkpoint is the state before them, since a longer run would not take them.
+TEST_F(TinyDamBreak, FinalCheckpointIsTheStateBeforeTheEndSteps) {
   const auto cp = sim::io::read_checkpoint(dir_->path() / "checkpoint.h5");
   EXPECT_EQ(cp.scenario_hash, scenario_hash(tiny_scenario()));
-  EXPECT_EQ(cp.state.step, result_->summary.steps - 1);
+  EXPECT_GE(cp.state.step, result_->summary.steps - 2);
+  EXPECT_LE(cp.state.step, result_->summary.steps - 1);
   EXPECT_LT(cp.state.time, 0.05);
   EXPECT_GT(cp.state.time, 0.04);
   EXPECT_EQ(cp.particles.size(), static_cast<std::size_t>(result_->summary.particles_total));

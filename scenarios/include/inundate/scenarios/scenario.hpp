@@ -64,7 +64,7 @@ struct FluidSettings {
 
 struct SolverSettings {
   KernelType kernel = KernelType::WendlandC2;
-  double h_over_dx = 1.2;               // smoothing length h / particle spacing
+  double h_over_dx = 1.3;               // smoothing length h / particle spacing (1.2 lets a still tank drift)
   double cfl = 0.2;                     // Δt ≤ cfl · h / |u|max
   double alpha = 0.01;                  // density-invariance relaxation in the PPE source, [0,1]
   double free_surface_beta = 0.97;      // n_i < beta · n0 → free surface
@@ -74,7 +74,7 @@ struct SolverSettings {
   double shifting_coefficient = 0.2;    // C_shift
   bool smagorinsky = false;
   double smagorinsky_cs = 0.12;
-  bool kernel_gradient_correction = false;
+  bool kernel_gradient_correction = true;  // corrected difference-form pressure gradient (see README)
   double dt_max = 1.0e-2;               // upper bound on Δt (s)
   double dt_initial = 0.0;              // 0: chosen from the body-force limit
   int reorder_interval = 20;            // steps between reorders of particles by cell

@@ -24,7 +24,7 @@ struct IsphConfig {
   double shifting_coefficient = 0.2;
   bool smagorinsky = false;
   double smagorinsky_cs = 0.12;
-  bool kernel_gradient_correction = false;
+  bool kernel_gradient_correction = true;
 
   double dt_max = 1e-2;
   // Speed scale for the CFL limit while the flow is still slow: Δt ≤ cfl·h / max(|u|max, u_ref). With the

@@ -1,0 +1,89 @@
+// Hydrostatic tank (foundation issue, validation 1): water at rest in an open tank for 2 s.
+// After 2 s: pressure at depth d within 3% of ρgd below the top two particle layers, max speed under
+// 0.5% of √(gH), free surface flat within Δx/2. Depth is measured from the top particle row, where the
+// solver imposes p = 0 (the physical surface lies Δx/2 above it; that error is printed too).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "inundate/simulation/isph/isph_solver.hpp"
+#include "inundate/tools/solver_setup.hpp"
+
+using namespace inundate;
+
+namespace {
+
+struct TankResult {
+  double pressure_error = 0.0;          // max |p − ρgd|/(ρgd), d from the top particle row
+  double pressure_error_physical = 0.0; // same with d from the initial water level
+  double max_speed = 0.0;
+  double surface_spread = 0.0;          // highest minus lowest particle of the top row
+};
+
+TankResult run_tank(int dim, double dx, double H, double W, double duration) {
+  scenarios::Scenario s;
+  s.name = "hydrostatic_tank";
+  s.dimension = dim;
+  s.dx = dx;
+  s.duration = duration;
+  s.gravity = dim == 2 ? scenarios::Vec{0, -9.81, 0} : scenarios::Vec{0, 0, -9.81};
+  const int v = dim - 1;
+  scenarios::SceneNode tank;
+  tank.type = scenarios::NodeType::Box;
+  tank.box.min = {0, 0, 0};
+  tank.box.max = {W, dim == 2 ? 1.4 * H : W, dim == 3 ? 1.4 * H : 0};
+  tank.box.hollow = true;
+  tank.box.open_faces = {dim == 2 ? "ymax" : "zmax"};
+  scenarios::SceneNode water;
+  water.type = scenarios::NodeType::Water;
+  water.water.min = {0, 0, 0};
+  water.water.max = {W, dim == 2 ? H : W, dim == 3 ? H : 0};
+  s.scene = {tank, water};
+  auto seed = geometry::seed_particles(s);
+  sim::IsphSolver solver(tools::make_isph_config(s, seed));
+  sim::Particles& p = seed.particles;
+  sim::PhaseTimes times;
+  double t = 0.0;
+  std::int64_t step = 0;
+  TankResult r;
+  while (t < duration) {
+    const sim::StepReport rep = solver.step(p, solver.stable_time_step(p), step++, times);
+    t += rep.dt;
+    r.max_speed = rep.max_speed;
+  }
+  double top = -1e300;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == sim::Kind::Fluid) top = std::max(top, p.position[i][v]);
+  double lowest_top = top;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != sim::Kind::Fluid) continue;
+    const double z = p.position[i][v];
+    if (z > top - 0.5 * dx) lowest_top = std::min(lowest_top, z);
+    const double d = top - z;
+    if (d < 2.5 * dx) continue;  // below the top two layers
+    const double rho_g = 1000.0 * 9.81;
+    r.pressure_error = std::max(r.pressure_error, std::abs(p.pressure[i] - rho_g * d) / (rho_g * d));
+    const double dp = H - z;
+    r.pressure_error_physical = std::max(r.pressure_error_physical, std::abs(p.pressure[i] - rho_g * dp) / (rho_g * dp));
+  }
+  r.surface_spread = top - lowest_top;
+  return r;
+}
+
+void check(int dim, double dx) {
+  const double H = 0.5;
+  const TankResult r = run_tank(dim, dx, H, 0.5, 2.0);
+  const double speed_limit = 0.005 * std::sqrt(9.81 * H);
+  std::printf("[hydrostatic tank %dD, dx=%.3f, t=2 s] pressure error %.4f (threshold 0.03; from the still-water "
+              "level instead: %.4f); max speed %.2e m/s (threshold %.2e); surface spread %.2e m (threshold %.2e)\n",
+              dim, dx, r.pressure_error, r.pressure_error_physical, r.max_speed, speed_limit, r.surface_spread, 0.5 * dx);
+  EXPECT_LT(r.pressure_error, 0.03);
+  EXPECT_LT(r.max_speed, speed_limit);
+  EXPECT_LT(r.surface_spread, 0.5 * dx);
+}
+
+}  // namespace
+
+TEST(HydrostaticTank, TwoDimensionsAfterTwoSeconds) { check(2, 0.025); }
+TEST(HydrostaticTank, ThreeDimensionsCoarseAfterTwoSeconds) { check(3, 0.05); }
