@@ -357,6 +357,7 @@ void Run::record_step(const sim::StepReport& report, double dt, bool shortened) 
   }
   s.volume_error_max = std::max(s.volume_error_max, report.volume_error);
   s.volume_error_last = report.volume_error;
+  s.volume_error_mean_max = std::max(s.volume_error_mean_max, report.volume_error_mean);
 }
 
 void Run::write_snapshot() {
@@ -467,6 +468,7 @@ void Run::fill_summary(Status status, const std::string& message) {
   }
   s.volume_error_max = st.volume_error_max;
   s.volume_error_final = st.volume_error_last;
+  s.volume_error_mean_max = st.volume_error_mean_max;
   std::error_code ec;
   const fs::path absolute = fs::absolute(paths_.dir, ec);
   s.out_dir = (ec ? paths_.dir : absolute).lexically_normal().string();

@@ -51,7 +51,9 @@ std::string summary_json(const RunSummary& s) {
               {"iterations_max", s.ppe_iterations_max},
               {"residual_max", number(s.ppe_residual_max)}};
   j["dt"] = {{"min", number(s.dt_min)}, {"max", number(s.dt_max)}};
-  j["volume_error"] = {{"max", number(s.volume_error_max)}, {"final", number(s.volume_error_final)}};
+  j["volume_error"] = {{"max", number(s.volume_error_max)},
+                       {"final", number(s.volume_error_final)},
+                       {"mean_max", number(s.volume_error_mean_max)}};
   j["outputs"] = {{"directory", s.out_dir},       {"snapshots", s.snapshots},
                   {"run_h5", "run.h5"},            {"run_xdmf", "run.xdmf"},
                   {"checkpoint", s.checkpoint_written ? json("checkpoint.h5") : json(nullptr)}, {"gauges", "gauges.csv"},

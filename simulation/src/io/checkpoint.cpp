@@ -40,6 +40,7 @@ void write_state(hid_t root, const RunState& s, const std::string& file) {
   write_attribute<double>(stats.get(), "dt_max", st.dt_max, file, sp);
   write_attribute<double>(stats.get(), "volume_error_max", st.volume_error_max, file, sp);
   write_attribute<double>(stats.get(), "volume_error_last", st.volume_error_last, file, sp);
+  write_attribute<double>(stats.get(), "volume_error_mean_max", st.volume_error_mean_max, file, sp);
 
   const std::string tp = "/state/statistics/times";
   const PhaseTimes& t = st.times;
@@ -71,6 +72,7 @@ RunState read_state(hid_t root, const std::string& file) {
   st.dt_max = read_attribute<double>(stats.get(), "dt_max", file, sp);
   st.volume_error_max = read_attribute<double>(stats.get(), "volume_error_max", file, sp);
   st.volume_error_last = read_attribute<double>(stats.get(), "volume_error_last", file, sp);
+  st.volume_error_mean_max = read_attribute<double>(stats.get(), "volume_error_mean_max", file, sp);
 
   const std::string tp = "/state/statistics/times";
   PhaseTimes& t = st.times;

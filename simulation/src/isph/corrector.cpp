@@ -3,8 +3,8 @@
 namespace inundate::sim::isph {
 
 void pressure_gradient(const Particles& p, const std::vector<double>& pressure, const std::vector<Mat3>& L,
-                       const std::vector<std::uint8_t>& surface, bool corrected_interior, const StepContext& c,
-                       std::vector<Vec3>& grad) {
+                       const std::vector<std::uint8_t>& surface, bool corrected_interior,
+                       const std::vector<Vec3>& u_star, double dt, const StepContext& c, std::vector<Vec3>& grad) {
   const auto N = static_cast<std::int64_t>(p.size());
   grad.assign(p.size(), Vec3{});
 #pragma omp parallel for schedule(static)
@@ -18,7 +18,10 @@ void pressure_gradient(const Particles& p, const std::vector<double>& pressure, 
       const auto j = c.list.index[q];
       const Vec3 xij = p.position[i] - p.position[j];
       const double f = c.kernel.gradient_factor(norm(xij));
-      s += xij * (f * (corrected_interior ? pressure[j] - pi : pressure[j] + pi));
+      const double pj = p.kind[j] == Kind::Fluid
+                            ? pressure[j]
+                            : pi + solid_pressure_offset(p, static_cast<std::size_t>(i), j, u_star[i], dt, c.config);
+      s += xij * (f * (corrected_interior ? pj - pi : pj + pi));
     }
     s *= c.volume;
     if (!corrected) s *= c.gradient_scale;

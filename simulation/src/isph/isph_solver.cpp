@@ -69,18 +69,25 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
 
   isph::StepContext c{config_, kernel_, list_, std::pow(config_.dx, dim), n0_, 0.01 * config_.h * config_.h};
   isph::lattice_operator_scales(kernel_, config_.dx, c.eta2, c.gradient_scale, c.laplacian_scale);
+  c.surface_asymmetry = isph::lattice_surface_asymmetry(kernel_, config_.dx);
   const auto N = static_cast<std::int64_t>(p.size());
   StepReport report;
   report.dt = dt;
 
   isph::number_density(p.position, c, number_density_);
   report.free_surface = isph::detect_free_surface(p, number_density_, c, surface_);
-  double volume_error = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : volume_error)
+  double volume_error = 0.0, volume_error_sum = 0.0;
+  std::int64_t interior = 0;
+#pragma omp parallel for schedule(static) reduction(max : volume_error) reduction(+ : volume_error_sum, interior)
   for (std::int64_t i = 0; i < N; ++i)
-    if (p.kind[i] == Kind::Fluid && surface_[i] == 0)
-      volume_error = std::max(volume_error, std::abs(number_density_[i] / n0_ - 1.0));
+    if (p.kind[i] == Kind::Fluid && surface_[i] == 0) {
+      const double e = std::abs(number_density_[i] / n0_ - 1.0);
+      volume_error = std::max(volume_error, e);
+      volume_error_sum += e;
+      ++interior;
+    }
   report.volume_error = volume_error;
+  report.volume_error_mean = interior > 0 ? volume_error_sum / static_cast<double>(interior) : 0.0;
 
   std::vector<isph::Mat3> L;
   const bool corrected = config_.kernel_gradient_correction;
@@ -128,8 +135,8 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
   }
 
   std::vector<double> pressure;
-  isph::scatter_pressure(p, unknown_, solution_, c, pressure);
-  isph::pressure_gradient(p, pressure, L, surface_, corrected, c, grad_p_);
+  isph::scatter_pressure(p, unknown_, solution_, u_star_, c, dt, pressure);
+  isph::pressure_gradient(p, pressure, L, surface_, corrected, u_star_, dt, c, grad_p_);
 
   // Corrector (Asai et al. 2012, step 3): uⁿ⁺¹ = u* − (Δt/ρ0) ∇pⁿ⁺¹, xⁿ⁺¹ = xⁿ + Δt uⁿ⁺¹.
   std::vector<Vec3> x_new = p.position;

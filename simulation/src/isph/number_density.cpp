@@ -36,20 +36,93 @@ void number_density(const std::vector<Vec3>& x, const StepContext& c, std::vecto
   }
 }
 
+double lattice_surface_asymmetry(const Kernel& kernel, double dx) {
+  const int d = kernel.dimension();
+  const int reach = static_cast<int>(std::ceil(kernel.support() / dx));
+  const int kz = d == 3 ? reach : 0;
+  const double V = std::pow(dx, d);
+  double g = 0.0;  // vertical component; the others cancel
+  for (int i = -reach; i <= reach; ++i)
+    for (int j = -reach; j <= reach; ++j)
+      for (int k = -kz; k <= kz; ++k) {
+        const int vertical = d == 3 ? k : j;
+        if (vertical > 0 || (i == 0 && j == 0 && k == 0)) continue;  // the lattice below and beside
+        const double r = dx * std::sqrt(double(i * i + j * j + k * k));
+        g += V * kernel.gradient_factor(r) * (-vertical * dx);  // ∇W_ij = F(r) (x_i − x_j)
+      }
+  return std::abs(g);
+}
+
+namespace {
+
+std::int64_t anchor_sealed_groups(const Particles& p, const std::vector<double>& n, const StepContext& c,
+                                  std::vector<std::uint8_t>& surface) {
+  const std::size_t N = p.size();
+  std::vector<std::int32_t> group(N, -1);
+  std::vector<std::size_t> stack;
+  std::int64_t anchored = 0;
+  std::int32_t groups = 0;
+  for (std::size_t seed = 0; seed < N; ++seed) {
+    if (p.kind[seed] != Kind::Fluid || (surface[seed] & 1) || group[seed] >= 0) continue;
+    bool touches_surface = false;
+    std::size_t sparsest = seed;
+    stack.assign(1, seed);
+    group[seed] = groups;
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      if (n[i] < n[sparsest]) sparsest = i;
+      for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+        const auto j = c.list.index[q];
+        if (p.kind[j] != Kind::Fluid) continue;
+        if (surface[j] & 1) {
+          touches_surface = true;
+        } else if (group[j] < 0) {
+          group[j] = groups;
+          stack.push_back(j);
+        }
+      }
+    }
+    if (!touches_surface) {
+      surface[sparsest] = 1;
+      ++anchored;
+    }
+    ++groups;
+  }
+  return anchored;
+}
+
+}  // namespace
+
 std::int64_t detect_free_surface(const Particles& p, const std::vector<double>& n, const StepContext& c,
                                  std::vector<std::uint8_t>& surface) {
   const auto N = static_cast<std::int64_t>(p.size());
   surface.assign(p.size(), 0);
-  const double limit = c.config.beta * c.n0;
+  const double limit = c.config.beta * c.n0, sparse = 0.8 * c.n0;
+  const double lopsided = 0.25 * c.surface_asymmetry;
   std::int64_t count = 0;
 #pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::int64_t i = 0; i < N; ++i) {
-    const Kind k = p.kind[i];
-    if ((k == Kind::Fluid || k == Kind::Wall || k == Kind::Body) && n[i] < limit) {
+    if (p.kind[i] != Kind::Fluid || !(n[i] < limit)) continue;
+    bool free_surface = n[i] < sparse;
+    if (!free_surface) {
+      Vec3 g{};
+      for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+        const Vec3 xij = p.position[i] - p.position[c.list.index[q]];
+        g += c.kernel.gradient(xij, norm(xij));
+      }
+      free_surface = norm(g) * c.volume > lopsided;
+    }
+    if (free_surface) {
       surface[i] = 1;
-      if (k == Kind::Fluid) ++count;
+      ++count;
     }
   }
+  // Every connected group of interior fluid particles must touch the free surface, or its pressure is fixed
+  // only up to a constant (a pure Neumann problem: the PPE is singular). A group that does not — fluid sealed
+  // in by walls, or a clump that the criteria above left without surface — gets its sparsest particle as p = 0.
+  count += anchor_sealed_groups(p, n, c, surface);
+
   // Fluid particles within the support of a free-surface fluid particle: "near the surface".
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < N; ++i) {

@@ -23,27 +23,12 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
                                const std::vector<Vec3>& u_star, const StepContext& c, double dt,
                                std::vector<std::int32_t>& unknown, PoissonSystem& s) {
   const auto N = static_cast<std::int64_t>(p.size());
-  // Unknowns: interior fluid, and every solid particle with a fluid particle in its support.
   unknown.assign(p.size(), -1);
-  std::vector<std::uint8_t> active(p.size(), 0);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < N; ++i) {
-    if (p.kind[i] == Kind::Fluid) {
-      active[i] = !(surface[i] & 1);
-      continue;
-    }
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q)
-      if (p.kind[c.list.index[q]] == Kind::Fluid) {
-        active[i] = 1;
-        break;
-      }
-  }
   std::int64_t rows = 0;
   for (std::int64_t i = 0; i < N; ++i)
-    if (active[i]) unknown[i] = static_cast<std::int32_t>(rows++);
+    if (p.kind[i] == Kind::Fluid && !(surface[i] & 1)) unknown[i] = static_cast<std::int32_t>(rows++);
   if (rows >= std::numeric_limits<std::int32_t>::max())
     throw std::runtime_error("pressure Poisson system: more than 2^31 unknowns");
-
   std::vector<std::int64_t> row_particle(static_cast<std::size_t>(rows));
   for (std::int64_t i = 0; i < N; ++i)
     if (unknown[i] >= 0) row_particle[unknown[i]] = i;
@@ -63,58 +48,33 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
 
   const double rho0 = c.config.density;
   const double alpha = c.config.alpha;
-  const Vec3 g = c.config.gravity;
 #pragma omp parallel for schedule(static)
   for (std::int64_t r = 0; r < rows; ++r) {
     const auto i = row_particle[r];
     std::int64_t out = upper[r];
     column[out] = static_cast<std::int32_t>(r);  // diagonal first, then neighbours in list order
-    value[out] = 0.0;
     ++out;
-    if (p.kind[i] == Kind::Fluid) {
-      double diagonal_sum = 0.0;
-      for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-        const auto j = c.list.index[q];
-        const double a = laplacian_weight(p.position[i] - p.position[j], c);
-        diagonal_sum += a;
-        if (unknown[j] >= 0) {
-          column[out] = unknown[j];
-          value[out] = a;  // row scaled by −1: positive diagonal
-          ++out;
-        }
+    double diagonal_sum = 0.0, known = 0.0;
+    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+      const auto j = c.list.index[q];
+      const double a = laplacian_weight(p.position[i] - p.position[j], c);
+      diagonal_sum += a;
+      if (p.kind[j] != Kind::Fluid) {
+        // A_ij (p_i − p_j) with p_j = p_i + ρ0 c_ij: a known term.
+        known -= a * solid_pressure_offset(p, static_cast<std::size_t>(i), j, u_star[i], dt, c.config);
+        diagonal_sum -= a;
+      } else if (unknown[j] >= 0) {
+        column[out] = unknown[j];
+        value[out] = a;  // row scaled by −1: positive diagonal
+        ++out;
       }
-      value[upper[r]] = -diagonal_sum;
-      // Every unknown fluid particle, those just below the surface included: if the free-surface row lifts
-      // off, the density deficit of the row below lowers its pressure and pulls the surface back.
-      const double rho_n = rho0 * n[i] / c.n0;
-      const double source = (rho0 + alpha * rho_n) / dt * div[i] + alpha * (rho0 - rho_n) / (dt * dt);
-      s.rhs[r] = -source;
-    } else {
-      // Solid: p_s = Σ_f W_sf [p_f + ρ0 g·x_sf + ρ0 ((a_f − g)·n_s)(x_sf·n_s)] / Σ_f W_sf, x_sf = x_s − x_f,
-      // a_f = (u*_f − u_s)/Δt: the hydrostatic extrapolation of Adami, Hu & Adams (2012, eq. 27) plus the
-      // normal deceleration the wall must impose on fluid that approaches it (the Neumann condition of the
-      // projection). Only the normal part of a_f − g, so that a tangential flow along a wall adds nothing.
-      const Vec3 nrm = p.normal[i];
-      double wsum = 0.0, known = 0.0;
-      for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-        const auto j = c.list.index[q];
-        if (p.kind[j] != Kind::Fluid) continue;
-        const double w = c.kernel.value(norm(p.position[i] - p.position[j]));
-        wsum += w;
-        const Vec3 xsf = p.position[i] - p.position[j];
-        const double an = dot((u_star[j] - p.velocity[i]) / dt - g, nrm);
-        known += w * rho0 * (dot(g, xsf) + an * dot(xsf, nrm));
-        if (unknown[j] >= 0) {
-          column[out] = unknown[j];
-          value[out] = -w;
-          ++out;
-        }
-      }
-      const double inv = wsum > 0.0 ? 1.0 / wsum : 1.0;
-      value[upper[r]] = 1.0;
-      for (std::int64_t e = upper[r] + 1; e < out; ++e) value[e] *= inv;
-      s.rhs[r] = known * inv;
     }
+    value[upper[r]] = -diagonal_sum;
+    // Every unknown fluid particle, those just below the surface included: if the free-surface row lifts
+    // off, the density deficit of the row below lowers its pressure and pulls the surface back.
+    const double rho_n = rho0 * n[i] / c.n0;
+    const double source = (rho0 + alpha * rho_n) / dt * div[i] + alpha * (rho0 - rho_n) / (dt * dt);
+    s.rhs[r] = -(source - known);
     // Sort the row by column (insertion sort: rows are short and nearly sorted).
     for (std::int64_t a = upper[r] + 1; a < out; ++a) {
       const std::int32_t col = column[a];
@@ -149,11 +109,25 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
 }
 
 void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unknown,
-                      const std::vector<double>& solution, const StepContext& c, std::vector<double>& pressure) {
+                      const std::vector<double>& solution, const std::vector<Vec3>& u_star, const StepContext& c,
+                      double dt, std::vector<double>& pressure) {
   const auto N = static_cast<std::int64_t>(p.size());
   pressure.resize(p.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < N; ++i) pressure[i] = unknown[i] >= 0 ? solution[unknown[i]] : 0.0;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < N; ++s) {
+    if (p.kind[s] == Kind::Fluid) continue;
+    double wsum = 0.0, psum = 0.0;
+    for (std::int64_t q = c.list.begin(s); q < c.list.end(s); ++q) {
+      const auto f = c.list.index[q];
+      if (p.kind[f] != Kind::Fluid) continue;
+      const double w = c.kernel.value(norm(p.position[s] - p.position[f]));
+      wsum += w;
+      psum += w * (pressure[f] + solid_pressure_offset(p, f, static_cast<std::size_t>(s), u_star[f], dt, c.config));
+    }
+    pressure[s] = wsum > 0.0 ? psum / wsum : 0.0;
+  }
 }
 
 }  // namespace inundate::sim::isph

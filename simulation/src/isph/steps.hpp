@@ -26,7 +26,12 @@ struct StepContext {
   // at the hydrostatic pressure. Scalars keep the symmetric gradient momentum-conserving.
   double gradient_scale = 1.0;
   double laplacian_scale = 1.0;
+  // |Σ_j V ∇W_ij| of a particle in the top row of a half-filled lattice: the asymmetry of a flat free surface.
+  double surface_asymmetry = 1.0;
 };
+
+// |Σ_j V ∇W_ij| for a particle on the flat top of a lattice of spacing dx.
+double lattice_surface_asymmetry(const Kernel& kernel, double dx);
 
 // The two scalars above for a kernel on a lattice of spacing dx in `dimension` dimensions.
 void lattice_operator_scales(const Kernel& kernel, double dx, double eta2, double& gradient_scale,
@@ -35,8 +40,11 @@ void lattice_operator_scales(const Kernel& kernel, double dx, double eta2, doubl
 // n_i = Σ_j W_ij, self included, over every kind.
 void number_density(const std::vector<Vec3>& x, const StepContext& c, std::vector<double>& n);
 
-// Free surface: n_i < β n0 (fluid and wall particles). Also returns, through `near_surface`, the fluid
-// particles that have a free-surface neighbour (for shifting). Returns the fluid free-surface count.
+// Free surface (bit 1 of `surface`): a fluid particle with n_i < β n0 whose neighbourhood is also lopsided,
+// |Σ_j V ∇W_ij| > 0.25 of a flat surface's value — so that fluid which merely expanded a little in the bulk
+// does not switch to p = 0 — or with n_i < 0.8 n0 whatever its neighbourhood (spray, thin films).
+// Fluid particles with a free-surface neighbour get bit 2 ("near the surface", for shifting).
+// Returns the fluid free-surface count.
 std::int64_t detect_free_surface(const Particles& p, const std::vector<double>& n, const StepContext& c,
                                  std::vector<std::uint8_t>& surface);
 
@@ -56,31 +64,50 @@ void predict_velocity(const Particles& p, const StepContext& c, double dt, const
                       std::vector<Vec3>& u_star);
 
 // ∇·u*_i = Σ_j V (u*_j − u*_i)·∇W_ij over fluid neighbours, for fluid particles; the walls enter the
-// projection through their boundary rows (assemble_pressure_poisson), not through this source.
+// projection through their Neumann condition (solid_pressure_offset), not through this source.
 void velocity_divergence(const Particles& p, const std::vector<Vec3>& u_star, const StepContext& c,
                          std::vector<double>& div);
 
+// The pressure a solid particle s shows fluid particle i: p_i + ρ0 c_is with
+//   c_is = g·x_si + ((u*_i − u_s)/Δt − g)·n_s (x_si·n_s),  x_si = x_s − x_i,
+// i.e. the pressure continued into the solid along the Neumann condition of the projection,
+// ∂p/∂n = ρ0 [g + ((u*_i − u_s)/Δt − g)·n n]·n: hydrostatic for still water (Adami, Hu & Adams 2012, eq. 27,
+// written per fluid particle like a mirror particle), plus the normal deceleration that stops fluid which
+// approaches the wall within the step. Per fluid particle, so that one particle's impact does not show up as
+// a pressure gradient along the wall to its neighbours.
+inline double solid_pressure_offset(const Particles& p, std::size_t i, std::size_t s, const Vec3& u_star_i,
+                                    double dt, const IsphConfig& config) {
+  const Vec3 xsi = p.position[s] - p.position[i];
+  const Vec3& n = p.normal[s];
+  const Vec3& g = config.gravity;
+  const double an = dot((u_star_i - p.velocity[s]) / dt - g, n);
+  return config.density * (dot(g, xsi) + an * dot(xsi, n));
+}
+
 // PPE (Asai et al. 2012, step 2): ∇²p_i = (ρ0/Δt) ∇·u*_i + α (ρ0 − ρ*_i)/Δt², with
-// ρ*_i = ρⁿ_i (1 − Δt ∇·u*_i) (linearised continuity), on interior fluid particles; p = 0 on the free surface.
-// Solid particles (wall and dummy) next to fluid take part through rows that extrapolate the pressure
-// from the fluid with the normal acceleration the wall imposes (the Neumann condition of the projection).
-// `unknown[i]` is the row of particle i or -1. Fluid rows are scaled so that the diagonal is positive.
+// ρ*_i = ρⁿ_i (1 − Δt ∇·u*_i) (linearised continuity), on the fluid particles that are not on the free
+// surface (p = 0 there). Solid neighbours enter with their mirror value (solid_pressure_offset), a known
+// term: the unknowns are fluid pressures only. `unknown[i]` is the row of particle i or -1. Rows are scaled
+// so that the diagonal is positive.
 void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
                                const std::vector<std::uint8_t>& surface, const std::vector<double>& div,
                                const std::vector<Vec3>& u_star, const StepContext& c, double dt,
                                std::vector<std::int32_t>& unknown, PoissonSystem& system);
 
-// Scatters the solution to particles: unknowns, p = 0 elsewhere.
+// Scatters the solution to the fluid (p = 0 on the free surface) and gives each solid particle next to
+// fluid the Shepard average of its neighbours' mirror values (for output and gauges only).
 void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unknown,
-                      const std::vector<double>& solution, const StepContext& c, std::vector<double>& pressure);
+                      const std::vector<double>& solution, const std::vector<Vec3>& u_star, const StepContext& c,
+                      double dt, std::vector<double>& pressure);
 
 // ∇p_i: symmetric form Σ_j V (p_i + p_j) ∇W_ij (momentum conserving, always repulsive), scaled to the
 // lattice; with kernel gradient correction on, the first-order-exact difference form L_i Σ_j V (p_j − p_i) ∇W_ij.
 // Free-surface particles (p_i = 0, where both forms agree) always get L_i: their support is truncated, and
 // uncorrected they would feel about half the hydrostatic gradient and sink into the layer below.
+// Solid neighbours take their mirror value p_i + ρ0 c_is (solid_pressure_offset).
 void pressure_gradient(const Particles& p, const std::vector<double>& pressure, const std::vector<Mat3>& L,
-                       const std::vector<std::uint8_t>& surface, bool corrected_interior, const StepContext& c,
-                       std::vector<Vec3>& grad);
+                       const std::vector<std::uint8_t>& surface, bool corrected_interior,
+                       const std::vector<Vec3>& u_star, double dt, const StepContext& c, std::vector<Vec3>& grad);
 
 // Particle shifting (Xu et al. 2009; Lind et al. 2012): δr = −C h² ∇C, |δr| ≤ 0.2h, tangential only near
 // the free surface; velocities follow by the Taylor step u' = u + (δr·∇)u. Acts on fluid particles.

@@ -77,6 +77,7 @@ RunState odd_state() {
   s.stats.dt_max = 0.7 * 0.1;
   s.stats.volume_error_max = -0.0;
   s.stats.volume_error_last = std::numeric_limits<double>::min() / 2;
+  s.stats.volume_error_mean_max = 0.1 + 0.2;
   s.stats.times = {0.1, 0.2, 0.3 + 1e-17, 4.4, 5.5e-9};
   return s;
 }
@@ -113,6 +114,7 @@ void expect_bitwise_equal(const RunState& a, const RunState& b) {
   EXPECT_TRUE(same_bits(a.stats.dt_max, b.stats.dt_max));
   EXPECT_TRUE(same_bits(a.stats.volume_error_max, b.stats.volume_error_max));
   EXPECT_TRUE(same_bits(a.stats.volume_error_last, b.stats.volume_error_last));
+  EXPECT_TRUE(same_bits(a.stats.volume_error_mean_max, b.stats.volume_error_mean_max));
   EXPECT_TRUE(same_bits(a.stats.times.neighbours, b.stats.times.neighbours));
   EXPECT_TRUE(same_bits(a.stats.times.ppe_assembly, b.stats.times.ppe_assembly));
   EXPECT_TRUE(same_bits(a.stats.times.ppe_solve, b.stats.times.ppe_solve));
@@ -230,7 +232,7 @@ TEST(IoCheckpoint, HasTheDocumentedLayout) {
   H5Gclose(state);
   const hid_t stats = H5Gopen2(f, "/state/statistics", H5P_DEFAULT);
   for (const char* a : {"steps", "ppe_iterations_total", "ppe_iterations_max", "ppe_residual_max", "dt_min", "dt_max",
-                        "volume_error_max", "volume_error_last"})
+                        "volume_error_max", "volume_error_last", "volume_error_mean_max"})
     EXPECT_GT(H5Aexists(stats, a), 0) << a;
   H5Gclose(stats);
   const hid_t times = H5Gopen2(f, "/state/statistics/times", H5P_DEFAULT);

@@ -23,6 +23,8 @@ struct RunStatistics {
   // Largest |n_i/n0 - 1| of interior (non-free-surface) fluid particles seen at any step.
   double volume_error_max = 0.0;
   double volume_error_last = 0.0;
+  // Largest, over the steps, of the mean |n_i/n0 - 1| of interior fluid particles (the volume error).
+  double volume_error_mean_max = 0.0;
   PhaseTimes times;
 };
 

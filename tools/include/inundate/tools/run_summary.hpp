@@ -35,7 +35,7 @@ struct RunSummary {
   std::int64_t ppe_iterations_max = 0;
   double ppe_residual_max = 0.0;
   double dt_min = 0.0, dt_max = 0.0;  // NaN (null in JSON) before the first step
-  double volume_error_max = 0.0, volume_error_final = 0.0;
+  double volume_error_max = 0.0, volume_error_final = 0.0, volume_error_mean_max = 0.0;
 
   std::string out_dir;  // absolute
   std::int64_t snapshots = 0;
@@ -50,7 +50,7 @@ struct RunSummary {
 //   simulated_time, steps, resumed, resumed_from {time, step} | null, threads,
 //   solver {method, pressure_solver}, particles {total, fluid, wall, dummy, body},
 //   wall_time {total, session, neighbours, ppe_assembly, ppe_solve, other, output} (seconds),
-//   ppe {iterations_mean, iterations_max, residual_max}, dt {min, max}, volume_error {max, final},
+//   ppe {iterations_mean, iterations_max, residual_max}, dt {min, max}, volume_error {max, final, mean_max},
 //   outputs {directory, snapshots, run_h5, run_xdmf, checkpoint (null when none), gauges,
 //   resolved_scenario},
 //   failure {particles_file, state_file, offending_particles} | null.

@@ -23,6 +23,7 @@ struct StepReport {
   std::int64_t ppe_unknowns = 0;
   std::int64_t free_surface = 0;    // fluid particles flagged free surface
   double volume_error = 0.0;        // max |n_i/n0 - 1| over interior fluid particles
+  double volume_error_mean = 0.0;   // mean |n_i/n0 - 1| over interior fluid particles
   double max_speed = 0.0;           // fluid, after the step
 };
 
