@@ -2,6 +2,7 @@
 //  - bicgstab-jacobi: BiCGSTAB (van der Vorst 1992) with a Jacobi preconditioner, written over our
 //    compressed rows with OpenMP; reductions are summed over a fixed partition of the rows, so the
 //    result is bitwise reproducible for a fixed thread count.
+//  - cg-jacobi (default): conjugate gradients with Jacobi, for the symmetric fluid-only PPE.
 //  - bicgstab-ilut: Eigen's BiCGSTAB with an incomplete LU (ILUT) preconditioner, on a copy of the
 //    rows in an Eigen::SparseMatrix (Eigen 3.4's solvers do not accept a Map of the rows).
 #include <omp.h>
@@ -15,6 +16,33 @@
 
 namespace inundate::sim {
 namespace {
+
+void multiply(const PoissonSystem& s, const std::vector<double>& in, std::vector<double>& out) {
+  const std::int64_t n = s.rows();
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    double a = 0.0;
+    for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e) a += s.value[e] * in[s.column[e]];
+    out[i] = a;
+  }
+}
+// Σ a_i b_i summed per fixed block, then blocks in order: reproducible for any thread count.
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  constexpr std::int64_t kBlock = 4096;
+  const auto n = static_cast<std::int64_t>(a.size());
+  const std::int64_t blocks = (n + kBlock - 1) / kBlock;
+  std::vector<double> partial(static_cast<std::size_t>(blocks), 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < blocks; ++k) {
+    double sum = 0.0;
+    const std::int64_t end = std::min(n, (k + 1) * kBlock);
+    for (std::int64_t i = k * kBlock; i < end; ++i) sum += a[i] * b[i];
+    partial[k] = sum;
+  }
+  double total = 0.0;
+  for (double v : partial) total += v;
+  return total;
+}
 
 class JacobiBiCGStab final : public PressureSolver {
  public:
@@ -92,33 +120,76 @@ class JacobiBiCGStab final : public PressureSolver {
   std::string name() const override { return "bicgstab-jacobi"; }
 
  private:
-  static void multiply(const PoissonSystem& s, const std::vector<double>& in, std::vector<double>& out) {
+  std::vector<double> inv_diag_, r_, r0_, p_, v_, y_, z_, t_;
+};
+
+// Conjugate gradients with a Jacobi preconditioner (Hestenes & Stiefel 1952), for the symmetric positive
+// definite system that the fluid-only PPE is; same deterministic reductions as above.
+class JacobiConjugateGradient final : public PressureSolver {
+ public:
+  SolveResult solve(const PoissonSystem& s, std::vector<double>& x, double tolerance,
+                    int max_iterations) override {
+    SolveResult out;
     const std::int64_t n = s.rows();
+    x.resize(static_cast<std::size_t>(n), 0.0);
+    if (n == 0) {
+      out.converged = true;
+      return out;
+    }
+    inv_diag_.assign(n, 1.0);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e)
+        if (s.column[e] == i && s.value[e] != 0.0) inv_diag_[i] = 1.0 / s.value[e];
+    r_.resize(n); z_.resize(n); p_.resize(n); q_.resize(n);
+    const double bnorm = std::sqrt(dot(s.rhs, s.rhs));
+    if (bnorm == 0.0) {
+      std::fill(x.begin(), x.end(), 0.0);
+      out.converged = true;
+      return out;
+    }
+    multiply(s, x, r_);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      double a = 0.0;
-      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e) a += s.value[e] * in[s.column[e]];
-      out[i] = a;
+      r_[i] = s.rhs[i] - r_[i];
+      z_[i] = inv_diag_[i] * r_[i];
+      p_[i] = z_[i];
     }
-  }
-  // Σ a_i b_i summed per fixed block, then blocks in order: reproducible for any thread count.
-  static double dot(const std::vector<double>& a, const std::vector<double>& b) {
-    constexpr std::int64_t kBlock = 4096;
-    const auto n = static_cast<std::int64_t>(a.size());
-    const std::int64_t blocks = (n + kBlock - 1) / kBlock;
-    std::vector<double> partial(static_cast<std::size_t>(blocks), 0.0);
+    double rz = dot(r_, z_);
+    double rnorm = std::sqrt(dot(r_, r_));
+    const double target = tolerance * bnorm;
+    int it = 0;
+    while (rnorm > target && it < max_iterations) {
+      multiply(s, p_, q_);
+      const double pq = dot(p_, q_);
+      if (!(pq > 0.0)) break;  // not positive definite along p: give up, reported as not converged
+      const double alpha = rz / pq;
 #pragma omp parallel for schedule(static)
-    for (std::int64_t k = 0; k < blocks; ++k) {
-      double sum = 0.0;
-      const std::int64_t end = std::min(n, (k + 1) * kBlock);
-      for (std::int64_t i = k * kBlock; i < end; ++i) sum += a[i] * b[i];
-      partial[k] = sum;
+      for (std::int64_t i = 0; i < n; ++i) {
+        x[i] += alpha * p_[i];
+        r_[i] -= alpha * q_[i];
+        z_[i] = inv_diag_[i] * r_[i];
+      }
+      const double rz_new = dot(r_, z_);
+      const double beta = rz_new / rz;
+      rz = rz_new;
+#pragma omp parallel for schedule(static)
+      for (std::int64_t i = 0; i < n; ++i) p_[i] = z_[i] + beta * p_[i];
+      rnorm = std::sqrt(dot(r_, r_));
+      ++it;
     }
-    double total = 0.0;
-    for (double v : partial) total += v;
-    return total;
+    multiply(s, x, q_);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) q_[i] = s.rhs[i] - q_[i];
+    out.iterations = it;
+    out.relative_residual = std::sqrt(dot(q_, q_)) / bnorm;
+    out.converged = std::isfinite(out.relative_residual) && out.relative_residual <= 10.0 * tolerance;
+    return out;
   }
-  std::vector<double> inv_diag_, r_, r0_, p_, v_, y_, z_, t_;
+  std::string name() const override { return "cg-jacobi"; }
+
+ private:
+  std::vector<double> inv_diag_, r_, z_, p_, q_;
 };
 
 class IlutBiCGStab final : public PressureSolver {
@@ -163,8 +234,12 @@ class IlutBiCGStab final : public PressureSolver {
 }  // namespace
 
 std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverType type) {
-  if (type == PressureSolverType::BiCGStabIlu) return std::make_unique<IlutBiCGStab>();
-  return std::make_unique<JacobiBiCGStab>();
+  switch (type) {
+    case PressureSolverType::BiCGStabIlu: return std::make_unique<IlutBiCGStab>();
+    case PressureSolverType::BiCGStabJacobi: return std::make_unique<JacobiBiCGStab>();
+    case PressureSolverType::ConjugateGradientJacobi: break;
+  }
+  return std::make_unique<JacobiConjugateGradient>();
 }
 
 }  // namespace inundate::sim

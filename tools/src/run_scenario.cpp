@@ -196,7 +196,7 @@ RunResult Run::execute() {
 void Run::seed_and_build_solver() {
   seed_ = geometry::seed_particles(scenario_);
   const sim::IsphConfig config = make_isph_config(scenario_, seed_);
-  auto pressure_solver = sim::make_pressure_solver(sim::PressureSolverType::BiCGStabJacobi);
+  auto pressure_solver = sim::make_pressure_solver(sim::PressureSolverType::ConjugateGradientJacobi);
   pressure_solver_name_ = pressure_solver->name();
   solver_ = std::make_unique<sim::IsphSolver>(config, std::move(pressure_solver));
   auto gauges = make_gauges(scenario_);

@@ -33,7 +33,7 @@ class PressureSolver {
   virtual std::string name() const = 0;
 };
 
-enum class PressureSolverType { BiCGStabJacobi, BiCGStabIlu };
+enum class PressureSolverType { ConjugateGradientJacobi, BiCGStabJacobi, BiCGStabIlu };
 std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverType type);
 
 }  // namespace inundate::sim

@@ -1,0 +1,227 @@
+// 2D dam breaks against measurements (foundation issue, validations 2-4).
+//  - Buchner (2002) wall pressure: sensor P1 impact time within 10% and the pressure level after impact
+//    within 20% of the measurement (tests/data/buchner2002_dambreak2d_wall_pressure.csv, setup in its header).
+//  - Volume: the mean number-density error of interior fluid particles stays under 1% over the run, and no
+//    fluid particle is ever found outside the tank.
+// The Martin & Moyce front comparison is printed by the volume test; its 10% criterion is not met yet and is
+// reported by tests/report/validation_report (see the README, "Validation").
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "inundate/scenarios/scenario_loader.hpp"
+#include "inundate/tools/run_scenario.hpp"
+
+using namespace inundate;
+
+namespace {
+
+struct Point {
+  double x, y;
+};
+
+// Rows of one block of a reference file: `block,<x>,<y>` or `block,quantity,<x>,<y>` (comment lines start with #).
+std::vector<Point> reference_block(const std::string& file, const std::string& block) {
+  std::ifstream in(std::string(INUNDATE_TEST_DATA) + "/" + file);
+  EXPECT_TRUE(in.good()) << file;
+  std::vector<Point> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind(block + ",", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    out.push_back({std::stod(cells[cells.size() - 2]), std::stod(cells.back())});
+  }
+  EXPECT_FALSE(out.empty()) << block << " in " << file;
+  return out;
+}
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("inundate_validation_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+tools::RunResult run(const std::string& yaml, const std::filesystem::path& out) {
+  const scenarios::Scenario s = scenarios::parse_scenario(yaml, "validation.yaml");
+  tools::RunOptions o;
+  o.out_dir = out;
+  o.progress_bar = false;
+  o.log = [](const std::string&) {};
+  tools::RunResult r = tools::run_scenario(s, o);
+  EXPECT_EQ(r.exit_code, tools::kExitCompleted) << r.message;
+  return r;
+}
+
+// Fluid positions of every snapshot in run.h5.
+std::vector<std::vector<std::array<double, 3>>> fluid_snapshots(const std::filesystem::path& h5) {
+  std::vector<std::vector<std::array<double, 3>>> out;
+  const hid_t f = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return out;
+  const hid_t g = H5Gopen2(f, "/snapshots", H5P_DEFAULT);
+  hsize_t count = 0;
+  H5Gget_num_objs(g, &count);
+  for (hsize_t k = 0; k < count; ++k) {
+    char name[64];
+    H5Gget_objname_by_idx(g, k, name, sizeof(name));
+    const std::string base = std::string("/snapshots/") + name;
+    const hid_t dp = H5Dopen2(f, (base + "/position").c_str(), H5P_DEFAULT);
+    const hid_t dk = H5Dopen2(f, (base + "/kind").c_str(), H5P_DEFAULT);
+    const hid_t sp = H5Dget_space(dk);
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(sp, &n, nullptr);
+    std::vector<std::array<double, 3>> x(n);
+    std::vector<unsigned char> kind(n);
+    H5Dread(dp, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, x.data());
+    H5Dread(dk, H5T_NATIVE_UCHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, kind.data());
+    std::vector<std::array<double, 3>> fluid;
+    for (hsize_t i = 0; i < n; ++i)
+      if (kind[i] == 0) fluid.push_back(x[i]);
+    out.push_back(std::move(fluid));
+    H5Sclose(sp);
+    H5Dclose(dp);
+    H5Dclose(dk);
+  }
+  H5Gclose(g);
+  H5Fclose(f);
+  return out;
+}
+
+double interpolate(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+    if (xs[i] <= x && x <= xs[i + 1]) return ys[i] + (ys[i + 1] - ys[i]) * (x - xs[i]) / (xs[i + 1] - xs[i]);
+  return NAN;
+}
+
+}  // namespace
+
+TEST(BuchnerDamBreak, SensorP1ImpactTimeAndPressureLevel) {
+  // Setup of the reference file's header: column 1.2 × 0.6 m at the left of a 3.22 m tank; P1 on the right
+  // wall at y = 0.16 m. Times as T = t√(g/H), pressures as p/(ρgH).
+  const double H = 0.6, scale = std::sqrt(9.81 / H), rho_g_h = 1000.0 * 9.81 * H;
+  const auto out = fresh_dir("buchner");
+  const tools::RunResult r = run(R"(name: buchner
+dimension: 2
+dx: 0.02
+duration: 1.57
+outputs:
+  snapshot_interval: 0
+  checkpoint_interval: 0
+  gauges:
+    - {name: P1, type: pressure, position: [3.22, 0.16]}
+scene:
+  - {type: box, name: tank, min: [0, 0], max: [3.22, 1.8], hollow: true, open_faces: [ymax]}
+  - {type: water, name: column, min: [0, 0], max: [1.2, 0.6]}
+)", out);
+  ASSERT_FALSE(r.gauge_rows.empty());
+  const auto measured = reference_block("buchner2002_dambreak2d_wall_pressure.csv", "Buchner2002_P1");
+  // Impact: the first time p/(ρgH) exceeds 0.1. Level: the mean over T in [3, 5.5].
+  auto impact_of = [](const std::vector<Point>& s) -> double {
+    for (std::size_t i = 1; i < s.size(); ++i)
+      if (s[i].y > 0.1 && s[i - 1].y <= 0.1)
+        return s[i - 1].x + (s[i].x - s[i - 1].x) * (0.1 - s[i - 1].y) / (s[i].y - s[i - 1].y);
+    return NAN;
+  };
+  auto level_of = [](const std::vector<Point>& s) -> double {
+    double sum = 0.0;
+    int n = 0;
+    for (const Point& q : s)
+      if (q.x >= 3.0 && q.x <= 5.5 && std::isfinite(q.y)) {
+        sum += q.y;
+        ++n;
+      }
+    return n ? sum / n : NAN;
+  };
+  std::vector<Point> simulated;
+  for (const auto& row : r.gauge_rows) simulated.push_back({row[0] * scale, row[1] / rho_g_h});
+  // Before the water arrives the gauge has nothing to average (NaN): treat as zero pressure.
+  for (Point& q : simulated)
+    if (!std::isfinite(q.y)) q.y = 0.0;
+  const double t_ref = impact_of(measured), t_sim = impact_of(simulated);
+  const double l_ref = level_of(measured), l_sim = level_of(simulated);
+  const double e_t = std::abs(t_sim - t_ref) / t_ref, e_l = std::abs(l_sim - l_ref) / l_ref;
+  std::printf("[Buchner P1, dx=0.02] impact T: %.3f vs %.3f measured, error %.3f (threshold 0.10); "
+              "level p/(rho g H) on T in [3, 5.5]: %.3f vs %.3f, error %.3f (threshold 0.20)\n",
+              t_sim, t_ref, e_t, l_sim, l_ref, e_l);
+  EXPECT_LT(e_t, 0.10);
+  EXPECT_LT(e_l, 0.20);
+  std::filesystem::remove_all(out);
+}
+
+TEST(MartinMoyceDamBreak, VolumeWallsAndResidualHeight) {
+  // a = 0.1 m, column a × 2a in a 6a × 3a tank, a/dx = 40, to T = t√(2g/a) = 2.6.
+  const double a = 0.1, scale = std::sqrt(2 * 9.81 / a);
+  const auto out = fresh_dir("martin_moyce");
+  const tools::RunResult r = run(R"(name: martin_moyce
+dimension: 2
+dx: 0.0025
+duration: 0.133
+outputs:
+  snapshot_interval: 0.005
+  checkpoint_interval: 0
+  gauges:
+    - {name: front, type: front, position: [0, 0], axis: x, direction: +1}
+    - {name: level_at_wall, type: water_level, position: [0.00125, 0]}
+scene:
+  - {type: box, name: tank, min: [0, 0], max: [0.6, 0.3], hollow: true, open_faces: [ymax]}
+  - {type: water, name: column, min: [0, 0], max: [0.1, 0.2]}
+)", out);
+  const double volume = r.summary.volume_error_mean_max;
+  std::printf("[Martin & Moyce, a/dx=40] volume: mean interior |n/n0 - 1| at most %.4f over the run (threshold 0.01); "
+              "largest single particle %.4f (not asserted)\n", volume, r.summary.volume_error_max);
+  EXPECT_LT(volume, 0.01);
+
+  std::size_t outside = 0, checked = 0;
+  for (const auto& snapshot : fluid_snapshots(out / "run.h5"))
+    for (const auto& x : snapshot) {
+      ++checked;
+      if (x[0] < 0.0 || x[0] > 0.6 || x[1] < 0.0) ++outside;
+    }
+  std::printf("[Martin & Moyce, a/dx=40] fluid particles outside the tank: %zu of %zu checked (threshold 0)\n",
+              outside, checked);
+  EXPECT_GT(checked, 0u);
+  EXPECT_EQ(outside, 0u);
+
+  // Front against Martin & Moyce, printed for the record (criterion: every point with T <= 2.5 within 10%).
+  std::vector<double> T, Z;
+  for (const auto& row : r.gauge_rows) {
+    T.push_back(row[0] * scale);
+    Z.push_back(row[1] / a);
+  }
+  double worst = 0.0;
+  for (const Point& q : reference_block("martin_moyce_1952_dambreak.csv", "MM_T2"))
+    if (q.x <= 2.5) worst = std::max(worst, std::abs(interpolate(T, Z, q.x) - q.y) / q.y);
+  std::printf("[Martin & Moyce, a/dx=40] front: largest relative error for T <= 2.5 is %.3f (criterion 0.10, not "
+              "met yet; see the README)\n", worst);
+
+  // Residual column height at the wall, H = η/(2a) against τ = t√(g/a) (Martin & Moyce Table 6, block MM_T6):
+  // the collapse itself, which the front depends on.
+  std::vector<double> tau, height;
+  for (const auto& row : r.gauge_rows) {
+    tau.push_back(row[0] * std::sqrt(9.81 / a));
+    height.push_back(row[2] / (2 * a));
+  }
+  double worst_height = 0.0;
+  int compared = 0;
+  for (const Point& q : reference_block("martin_moyce_1952_dambreak.csv", "MM_T6"))
+    if (q.x <= tau.back()) {
+      worst_height = std::max(worst_height, std::abs(interpolate(tau, height, q.x) - q.y) / q.y);
+      ++compared;
+    }
+  std::printf("[Martin & Moyce, a/dx=40] residual height at the wall: largest relative error %.3f over %d points "
+              "(threshold 0.10)\n", worst_height, compared);
+  EXPECT_GE(compared, 5);
+  EXPECT_LT(worst_height, 0.10);
+  std::filesystem::remove_all(out);
+}
