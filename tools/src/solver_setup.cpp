@@ -39,8 +39,9 @@ sim::IsphConfig make_isph_config(const scenarios::Scenario& s, const geometry::S
   double extent = 0.0;
   for (int d = 0; d < s.dimension; ++d) extent = std::max(extent, seed.bounds_max[d] - seed.bounds_min[d]);
   for (int d = 0; d < s.dimension; ++d) {
+    // Upwards a full extent: a run-up jet along a wall can climb well above an open tank.
     c.domain_min[d] = seed.bounds_min[d] - 0.5 * extent;
-    c.domain_max[d] = seed.bounds_max[d] + 0.5 * extent;
+    c.domain_max[d] = seed.bounds_max[d] + (d == s.dimension - 1 ? 1.0 : 0.5) * extent;
   }
   return c;
 }

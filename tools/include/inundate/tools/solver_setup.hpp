@@ -8,7 +8,7 @@
 namespace inundate::tools {
 
 // The computational domain is the box of all seeded particles grown by half its largest extent on every
-// side (room for splash); a particle beyond it stops the run.
+// side and by a full extent upwards (room for splash); a particle beyond it stops the run.
 sim::IsphConfig make_isph_config(const scenarios::Scenario& s, const geometry::SeedResult& seed);
 std::vector<sim::GaugeDefinition> make_gauges(const scenarios::Scenario& s);
 
