@@ -60,7 +60,9 @@ CellGrid build_cell_grid(const std::vector<Vec3>& x, double cell, int dimension)
 
 void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double radius, int dimension,
                           NeighbourList& out) {
-  if (g.cell < radius * (1.0 - 1e-12)) throw std::invalid_argument("neighbour grid cell smaller than radius");
+  // Cells may be smaller than the radius: the stencil reaches ceil(radius/cell) cells each way. (Cells of
+  // half the radius visit fewer candidates, but measured no faster at 10^6 particles on 2 cores.)
+  const int reach = static_cast<int>(std::ceil(radius / g.cell - 1e-9));
   const std::size_t n = x.size();
   const double r2 = radius * radius;
   out.radius = radius;
@@ -76,7 +78,7 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
     std::vector<std::uint32_t>& mine = local[t];
     mine.clear();
     mine.reserve((first[t + 1] - first[t]) * (dimension == 3 ? 64 : 24));
-    const int kz = dimension == 3 ? 1 : 0;
+    const int kz = dimension == 3 ? reach : 0;
     for (std::size_t i = first[t]; i < first[t + 1]; ++i) {
       const Vec3 xi = x[i];
       const int ci = std::clamp(static_cast<int>(std::floor((xi.x - g.origin.x) / g.cell)), 0, g.nx - 1);
@@ -86,11 +88,11 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
       for (int dk = -kz; dk <= kz; ++dk) {
         const int k = ck + dk;
         if (k < 0 || k >= g.nz) continue;
-        for (int dj = -1; dj <= 1; ++dj) {
+        for (int dj = -reach; dj <= reach; ++dj) {
           const int j = cj + dj;
           if (j < 0 || j >= g.ny) continue;
           const std::size_t row = (static_cast<std::size_t>(k) * g.ny + j) * g.nx;
-          const int i0 = std::max(ci - 1, 0), i1 = std::min(ci + 1, g.nx - 1);
+          const int i0 = std::max(ci - reach, 0), i1 = std::min(ci + reach, g.nx - 1);
           // cells i0..i1 of one row are contiguous in the sorted array
           const std::uint32_t s = g.cell_start[row + i0], e = g.cell_start[row + i1 + 1];
           for (std::uint32_t q = s; q < e; ++q) {

@@ -151,7 +151,7 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
   if (config_.shifting) isph::shift_particles(p, x_new, u_new, surface_, Lp, c);
 
   // Failure checks before anything is committed.
-  std::vector<double> bad(p.size(), 0.0);
+  std::vector<std::uint8_t> bad(p.size(), 0);
   std::int64_t nonfinite = 0, outside = 0;
   double umax2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : nonfinite, outside) reduction(max : umax2)
@@ -160,13 +160,13 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
     const Vec3& u = u_new[i];
     if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(u.x) &&
           std::isfinite(u.y) && std::isfinite(u.z) && std::isfinite(pressure[i]))) {
-      bad[i] = 2.0;
+      bad[i] = 2;
       ++nonfinite;
       continue;
     }
     if (x.x < config_.domain_min.x || x.y < config_.domain_min.y || x.z < config_.domain_min.z ||
         x.x > config_.domain_max.x || x.y > config_.domain_max.y || x.z > config_.domain_max.z) {
-      bad[i] = 1.0;
+      bad[i] = 1;
       ++outside;
     }
     if (p.kind[i] == Kind::Fluid) umax2 = std::max(umax2, norm2(u));
@@ -181,7 +181,7 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
         << (dim == 3 ? " x [" + std::to_string(config_.domain_min.z) + ", " + std::to_string(config_.domain_max.z) + "]" : "");
     std::vector<std::size_t> idx;
     for (std::int64_t i = 0; i < N; ++i)
-      if (bad[i] > 0.0) idx.push_back(static_cast<std::size_t>(i));
+      if (bad[i] != 0) idx.push_back(static_cast<std::size_t>(i));
     throw SimulationFailure(m.str(), idx);
   }
   report.max_speed = std::sqrt(umax2);

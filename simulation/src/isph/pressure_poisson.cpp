@@ -41,8 +41,11 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
   }
   if (upper[rows] >= std::numeric_limits<std::int32_t>::max())
     throw std::runtime_error("pressure Poisson system: more than 2^31 nonzeros");
-  std::vector<std::int32_t> column(static_cast<std::size_t>(upper[rows]));
-  std::vector<double> value(static_cast<std::size_t>(upper[rows]));
+  // Filled in place of the previous step's matrix, so that two matrices never coexist in memory.
+  std::vector<std::int32_t>& column = s.column;
+  std::vector<double>& value = s.value;
+  column.resize(static_cast<std::size_t>(upper[rows]));
+  value.resize(static_cast<std::size_t>(upper[rows]));
   std::vector<std::int32_t> length(static_cast<std::size_t>(rows));
   s.rhs.assign(static_cast<std::size_t>(rows), 0.0);
 
@@ -104,8 +107,6 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
   s.row_start[rows] = static_cast<std::int32_t>(pos);
   column.resize(pos);
   value.resize(pos);
-  s.column = std::move(column);
-  s.value = std::move(value);
 }
 
 void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unknown,

@@ -32,10 +32,10 @@ struct CellGrid {
   std::size_t cell_of(const Vec3& x) const;
 };
 
-// Counting sort of particles into cells of size `cell` (≥ the search radius).
+// Counting sort of particles into cells of size `cell`.
 CellGrid build_cell_grid(const std::vector<Vec3>& x, double cell, int dimension);
 
-// All pairs closer than `radius` (strictly), from a grid built with cell ≥ radius.
+// All pairs closer than `radius` (strictly); the grid's cells may be smaller than the radius.
 void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& grid, double radius, int dimension,
                           NeighbourList& out);
 
