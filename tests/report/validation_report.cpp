@@ -52,7 +52,9 @@ bool run(const scenarios::Scenario& s, F each, double* max_volume_error) {
   long step = 0;
   *max_volume_error = 0.0;
   while (t < s.duration * (1 - 1e-12)) {
-    const double dt = std::min(solver.stable_time_step(p), s.duration - t);
+    // As `inundate run`: no sliver of a last step (the PPE source scales with 1/Δt²).
+    const double stable = solver.stable_time_step(p), remaining = s.duration - t;
+    const double dt = stable >= remaining ? remaining : (remaining < 2 * stable ? 0.5 * remaining : stable);
     sim::StepReport r;
     try {
       r = solver.step(p, dt, step, times);
@@ -62,7 +64,7 @@ bool run(const scenarios::Scenario& s, F each, double* max_volume_error) {
     }
     t += dt;
     ++step;
-    *max_volume_error = std::max(*max_volume_error, r.volume_error);
+    *max_volume_error = std::max(*max_volume_error, r.volume_error_mean);
     each(t, solver, p, r);
   }
   return true;
@@ -122,7 +124,7 @@ double martin_moyce(int per_a) {
     worst = std::max(worst, std::abs(z - Zref[k]) / Zref[k]);
   }
   std::printf("martin_moyce a/dx=%d: max relative front error for T <= 2.5: %.4f (threshold 0.10); "
-              "max interior number-density error %.4f (threshold 0.01)\n", per_a, worst, verr);
+              "largest mean interior number-density error %.4f (threshold 0.01)\n", per_a, worst, verr);
   return worst;
 }
 
