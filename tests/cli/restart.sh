@@ -28,7 +28,7 @@ show() {
 run "$inundate" run "$yaml" --threads 1
 [ "$rc" -eq 0 ] || { fail "full run: exit code $rc"; show; }
 full=out/tiny_dam_break
-for f in run.h5 run.xdmf checkpoint.h5 gauges.csv summary.json scenario.resolved.yaml; do
+for f in run.h5 run.xdmf checkpoint.h5 gauges.csv steps.csv summary.json scenario.resolved.yaml; do
   [ -s "$full/$f" ] || fail "full run: no $full/$f"
 done
 grep -q "outputs: $full" "$tmp/stdout" || { fail "full run: does not say where the outputs are"; show; }
@@ -43,6 +43,7 @@ run "$inundate" run "$yaml" --threads 1 --out half --resume
 grep -q "resuming" "$tmp/stderr" || fail "resumed run: no 'resuming' message"
 grep -q '"resumed": true' half/summary.json || fail "resumed run: summary.json does not say resumed"
 cmp -s "$full/gauges.csv" half/gauges.csv || fail "gauges.csv differs between the full and the resumed run"
+cmp -s "$full/steps.csv" half/steps.csv || fail "steps.csv differs between the full and the resumed run"
 
 if command -v h5diff >/dev/null 2>&1; then
   # Exact comparison (h5diff without tolerances): the particle arrays of the final checkpoints, and every

@@ -64,13 +64,22 @@ struct OutputPaths {
         run_h5(d / "run.h5"),
         checkpoint(d / "checkpoint.h5"),
         gauges(d / "gauges.csv"),
+        steps(d / "steps.csv"),
         summary(d / "summary.json"),
         failure_particles(d / "failure_particles.h5"),
         failure_state(d / "failure_state.h5") {}
-  fs::path dir, resolved, run_h5, checkpoint, gauges, summary, failure_particles, failure_state;
+  fs::path dir, resolved, run_h5, checkpoint, gauges, steps, summary, failure_particles, failure_state;
 };
 
 enum class Status { Completed, Failed, Interrupted };
+
+// Columns of steps.csv after `time` (the time at the end of the step).
+const std::vector<std::string>& step_columns() {
+  static const std::vector<std::string> columns{"dt", "ppe_iterations", "ppe_residual", "ppe_unknowns",
+                                                "free_surface", "volume_error_mean", "volume_error_max",
+                                                "max_speed"};
+  return columns;
+}
 
 const char* status_name(Status s) {
   switch (s) {
@@ -124,6 +133,7 @@ class Run {
   std::string pressure_solver_name_;
   std::optional<sim::io::SnapshotFile> snapshots_;
   GaugeLog gauges_;
+  GaugeLog steps_;  // steps.csv: one row per step (time step, PPE iterations and residual, volume error)
   double last_snapshot_time_ = kNaN;
   // The state before the step that was shortened to land on the duration: the checkpoint at the end.
   std::optional<std::pair<sim::Particles, sim::RunState>> resume_point_;
@@ -223,6 +233,7 @@ void Run::start_fresh() {
   snapshots_.emplace(paths_.run_h5, 0);
   write_snapshot();
   gauges_ = GaugeLog::create(paths_.gauges, gauge_names_);
+  steps_ = GaugeLog::create(paths_.steps, step_columns());
   // No step yet, so no neighbour list from the solver: build one of the initial positions.
   const double support = solver_->kernel().support();
   sim::NeighbourList list;
@@ -269,6 +280,9 @@ void Run::start_resumed() {
   {
     ScopedTimer timer(state_.stats.times.output);
     gauges_ = GaugeLog::resume(paths_.gauges, gauge_names_, state_.time, gauges_created, gauges_dropped);
+    bool steps_created = false;
+    std::size_t steps_dropped = 0;
+    steps_ = GaugeLog::resume(paths_.steps, step_columns(), state_.time, steps_created, steps_dropped);
     outputs_started_ = true;
     snapshots_.emplace(paths_.run_h5, state_.snapshot_count);
     write_file_atomically(paths_.resolved, scenarios::to_yaml(scenario_));
@@ -326,6 +340,9 @@ Status Run::advance() {
     ++state_.step;
     state_.dt = dt;
     record_step(report, dt, dt < stable);
+    steps_.append(state_.time, {dt, static_cast<double>(report.ppe_iterations), report.ppe_residual,
+                                static_cast<double>(report.ppe_unknowns), static_cast<double>(report.free_surface),
+                                report.volume_error_mean, report.volume_error, report.max_speed});
 
     {
       ScopedTimer timer(state_.stats.times.output);
@@ -338,6 +355,7 @@ Status Run::advance() {
       }
       if (!last && ci > 0 && state_.step % ci == 0) {
         gauges_.flush();
+        steps_.flush();
         sim::io::write_checkpoint(paths_.checkpoint, particles_, state_, hash_);
       }
     }
@@ -374,6 +392,7 @@ void Run::finish_completed() {
   ScopedTimer timer(state_.stats.times.output);
   if (!(last_snapshot_time_ == state_.time)) write_snapshot();
   gauges_.flush();
+  steps_.flush();
   if (resume_point_)
     sim::io::write_checkpoint(paths_.checkpoint, resume_point_->first, resume_point_->second, hash_);
   else
@@ -384,6 +403,7 @@ void Run::finish_interrupted() {
   {
     ScopedTimer timer(state_.stats.times.output);
     gauges_.flush();
+    steps_.flush();
     sim::io::write_checkpoint(paths_.checkpoint, particles_, state_, hash_);
   }
   const int sig = interrupt_signal();
@@ -424,6 +444,7 @@ void Run::finish_failed(const sim::SimulationFailure& failure) {
     }
     try {
       gauges_.flush();
+      steps_.flush();
     } catch (const std::exception& e) {
       files += "; " + std::string(e.what());
     }
