@@ -44,30 +44,48 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
   return total;
 }
 
+// 1/a_ii per row (1 where the diagonal is missing or zero).
+void jacobi_inverse_diagonal(const PoissonSystem& s, std::vector<double>& inv) {
+  const std::int64_t n = s.rows();
+  inv.assign(static_cast<std::size_t>(n), 1.0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i)
+    for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e)
+      if (s.column[e] == i && s.value[e] != 0.0) inv[i] = 1.0 / s.value[e];
+}
+
+// Sizes x; answers an empty system or b = 0 at once (true). Otherwise sets |b| and returns false.
+bool solved_trivially(const PoissonSystem& s, std::vector<double>& x, double& bnorm, SolveResult& out) {
+  x.resize(static_cast<std::size_t>(s.rows()), 0.0);
+  bnorm = s.rows() == 0 ? 0.0 : std::sqrt(dot(s.rhs, s.rhs));
+  if (bnorm > 0.0) return false;
+  std::fill(x.begin(), x.end(), 0.0);
+  out.converged = true;
+  return true;
+}
+
+// The true residual |b − A x|/|b| (not the recursive one) and the convergence verdict.
+void finish(const PoissonSystem& s, const std::vector<double>& x, int iterations, double bnorm, double tolerance,
+            std::vector<double>& work, SolveResult& out) {
+  const std::int64_t n = s.rows();
+  multiply(s, x, work);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) work[i] = s.rhs[i] - work[i];
+  out.iterations = iterations;
+  out.relative_residual = std::sqrt(dot(work, work)) / bnorm;
+  out.converged = std::isfinite(out.relative_residual) && out.relative_residual <= 10.0 * tolerance;
+}
+
 class JacobiBiCGStab final : public PressureSolver {
  public:
   SolveResult solve(const PoissonSystem& s, std::vector<double>& x, double tolerance,
                     int max_iterations) override {
     SolveResult out;
+    double bnorm = 0.0;
+    if (solved_trivially(s, x, bnorm, out)) return out;
     const std::int64_t n = s.rows();
-    x.resize(static_cast<std::size_t>(n), 0.0);
-    if (n == 0) {
-      out.converged = true;
-      return out;
-    }
-    inv_diag_.assign(n, 1.0);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i)
-      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e)
-        if (s.column[e] == i && s.value[e] != 0.0) inv_diag_[i] = 1.0 / s.value[e];
-
+    jacobi_inverse_diagonal(s, inv_diag_);
     r_.resize(n); r0_.resize(n); p_.resize(n); v_.resize(n); y_.resize(n); z_.resize(n); t_.resize(n);
-    const double bnorm = std::sqrt(dot(s.rhs, s.rhs));
-    if (bnorm == 0.0) {
-      std::fill(x.begin(), x.end(), 0.0);
-      out.converged = true;
-      return out;
-    }
     multiply(s, x, r_);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) r_[i] = s.rhs[i] - r_[i];
@@ -108,13 +126,7 @@ class JacobiBiCGStab final : public PressureSolver {
       rnorm = std::sqrt(dot(r_, r_));
       ++it;
     }
-    // True residual, not the recursive one.
-    multiply(s, x, t_);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) t_[i] = s.rhs[i] - t_[i];
-    out.iterations = it;
-    out.relative_residual = std::sqrt(dot(t_, t_)) / bnorm;
-    out.converged = std::isfinite(out.relative_residual) && out.relative_residual <= 10.0 * tolerance;
+    finish(s, x, it, bnorm, tolerance, t_, out);
     return out;
   }
   std::string name() const override { return "bicgstab-jacobi"; }
@@ -130,24 +142,11 @@ class JacobiConjugateGradient final : public PressureSolver {
   SolveResult solve(const PoissonSystem& s, std::vector<double>& x, double tolerance,
                     int max_iterations) override {
     SolveResult out;
+    double bnorm = 0.0;
+    if (solved_trivially(s, x, bnorm, out)) return out;
     const std::int64_t n = s.rows();
-    x.resize(static_cast<std::size_t>(n), 0.0);
-    if (n == 0) {
-      out.converged = true;
-      return out;
-    }
-    inv_diag_.assign(n, 1.0);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i)
-      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e)
-        if (s.column[e] == i && s.value[e] != 0.0) inv_diag_[i] = 1.0 / s.value[e];
+    jacobi_inverse_diagonal(s, inv_diag_);
     r_.resize(n); z_.resize(n); p_.resize(n); q_.resize(n);
-    const double bnorm = std::sqrt(dot(s.rhs, s.rhs));
-    if (bnorm == 0.0) {
-      std::fill(x.begin(), x.end(), 0.0);
-      out.converged = true;
-      return out;
-    }
     multiply(s, x, r_);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
@@ -178,12 +177,7 @@ class JacobiConjugateGradient final : public PressureSolver {
       rnorm = std::sqrt(dot(r_, r_));
       ++it;
     }
-    multiply(s, x, q_);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) q_[i] = s.rhs[i] - q_[i];
-    out.iterations = it;
-    out.relative_residual = std::sqrt(dot(q_, q_)) / bnorm;
-    out.converged = std::isfinite(out.relative_residual) && out.relative_residual <= 10.0 * tolerance;
+    finish(s, x, it, bnorm, tolerance, q_, out);
     return out;
   }
   std::string name() const override { return "cg-jacobi"; }

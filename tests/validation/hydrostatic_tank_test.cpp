@@ -1,4 +1,6 @@
-// Hydrostatic tank (foundation issue, validation 1): water at rest in an open tank for 2 s.
+// Hydrostatic tank (foundation issue, validation 1): water at rest in an open tank.
+// First projection: one step from rest must give the hydrostatic pressure (checks the PPE, its free-surface
+// condition and the wall mirrors together).
 // After 2 s: pressure at depth d within 3% of ρgd below the top two particle layers, max speed under
 // 0.5% of √(gH), free surface flat within Δx/2. Depth is measured from the top particle row, where the
 // solver imposes p = 0 (the physical surface lies Δx/2 above it; that error is printed too).
@@ -21,14 +23,13 @@ struct TankResult {
   double surface_spread = 0.0;          // highest minus lowest particle of the top row
 };
 
-TankResult run_tank(int dim, double dx, double H, double W, double duration) {
+scenarios::Scenario still_tank(int dim, double dx, double H, double W, double duration) {
   scenarios::Scenario s;
   s.name = "hydrostatic_tank";
   s.dimension = dim;
   s.dx = dx;
   s.duration = duration;
   s.gravity = dim == 2 ? scenarios::Vec{0, -9.81, 0} : scenarios::Vec{0, 0, -9.81};
-  const int v = dim - 1;
   scenarios::SceneNode tank;
   tank.type = scenarios::NodeType::Box;
   tank.box.min = {0, 0, 0};
@@ -40,6 +41,12 @@ TankResult run_tank(int dim, double dx, double H, double W, double duration) {
   water.water.min = {0, 0, 0};
   water.water.max = {W, dim == 2 ? H : W, dim == 3 ? H : 0};
   s.scene = {tank, water};
+  return s;
+}
+
+TankResult run_tank(int dim, double dx, double H, double W, double duration) {
+  const scenarios::Scenario s = still_tank(dim, dx, H, W, duration);
+  const int v = dim - 1;
   auto seed = geometry::seed_particles(s);
   sim::IsphSolver solver(tools::make_isph_config(s, seed));
   sim::Particles& p = seed.particles;
@@ -83,7 +90,36 @@ void check(int dim, double dx) {
   EXPECT_LT(r.surface_spread, 0.5 * dx);
 }
 
+// One step from rest, Δx = 0.05 m: the pressure below the top two layers within 3% of ρgd, d from the
+// p = 0 row, and the speed after the step under 0.5% of √(gH).
+void check_first_projection(int dim) {
+  const double H = 0.5, dx = 0.05;
+  const scenarios::Scenario s = still_tank(dim, dx, H, 0.5, 1.0);
+  auto seed = geometry::seed_particles(s);
+  sim::IsphSolver solver(tools::make_isph_config(s, seed));
+  sim::Particles& p = seed.particles;
+  sim::PhaseTimes times;
+  const sim::StepReport r = solver.step(p, solver.stable_time_step(p), 1, times);
+  const double surface = H - 0.5 * dx;  // centre of the top particle row, where p = 0 is imposed
+  double worst = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != sim::Kind::Fluid) continue;
+    const double d = surface - p.position[i][dim - 1];
+    if (d < 2.5 * dx) continue;
+    const double exact = 1000.0 * 9.81 * d;
+    worst = std::max(worst, std::abs(p.pressure[i] - exact) / exact);
+  }
+  const double speed_limit = 0.005 * std::sqrt(9.81 * H);
+  std::printf("[first projection %dD] max |p - rho g d|/(rho g d) = %.4f (threshold 0.03); max speed after the step "
+              "%.2e m/s (threshold %.2e); PPE iterations %d\n", dim, worst, r.max_speed, speed_limit, r.ppe_iterations);
+  EXPECT_LT(worst, 0.03);
+  EXPECT_LT(r.max_speed, speed_limit);
+}
+
 }  // namespace
+
+TEST(HydrostaticProjection, TwoD) { check_first_projection(2); }
+TEST(HydrostaticProjection, ThreeD) { check_first_projection(3); }
 
 TEST(HydrostaticTank, TwoDimensionsAfterTwoSeconds) { check(2, 0.025); }
 TEST(HydrostaticTank, ThreeDimensionsCoarseAfterTwoSeconds) { check(3, 0.05); }
