@@ -48,7 +48,8 @@ void number_density(const std::vector<Vec3>& x, const StepContext& c, std::vecto
 std::int64_t detect_free_surface(const Particles& p, const std::vector<double>& n, const StepContext& c,
                                  std::vector<std::uint8_t>& surface);
 
-// Bonet & Lok (1999) correction matrix L_i = [Σ_j V ∇W_ij ⊗ (x_j - x_i)]⁻¹ (identity where ill-conditioned).
+// Bonet & Lok (1999) correction matrix L_i = [Σ_j V ∇W_ij ⊗ (x_j - x_i)]⁻¹, the eigenvalues of the bracket held
+// at or above 0.4 so that sparse supports (spray, corners) are not amplified without bound.
 using Mat3 = std::array<double, 9>;
 // Computed for fluid particles with `select[i] != 0` (all fluid when `select` is empty); identity elsewhere.
 void gradient_correction(const std::vector<Vec3>& x, const Particles& p, const StepContext& c,
