@@ -12,27 +12,14 @@
 #include "inundate/simulation/io/checkpoint.hpp"
 #include "inundate/simulation/io/snapshot_file.hpp"
 
+#include "io_test_support.hpp"
+
 namespace fs = std::filesystem;
 using namespace inundate::sim;
 
 namespace {
 
-// A fresh directory under the system temp dir, removed with everything in it at scope exit.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() /
-           ("inundate_io_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using inundate::sim::testing::TempDir;
 
 // Values that a text or lossy round trip would change: 0.1+0.2, denormals, -0.0, extremes.
 double odd(std::size_t i, int salt) {

@@ -12,26 +12,14 @@
 
 #include "inundate/simulation/io/snapshot_file.hpp"
 
+#include "io_test_support.hpp"
+
 namespace fs = std::filesystem;
 using namespace inundate::sim;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() /
-           ("inundate_io_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using inundate::sim::testing::TempDir;
 
 Particles sample(std::size_t n, int dimension, double shift) {
   Particles p;
