@@ -61,13 +61,17 @@ scenarios::Scenario dam_break_3d(long target) {
 
 int run_bench(const BenchOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  std::printf("inundate bench: 3D dam break, %d steps per size, %d threads\n", o.steps, omp_get_max_threads());
+  std::printf("inundate bench: 3D dam break, %d steps per size, %d threads, pressure solver %s\n", o.steps,
+              omp_get_max_threads(), o.pressure_solver.c_str());
   std::printf("%10s %8s %10s %10s %10s %10s %10s %8s %12s %10s\n", "particles", "dx[mm]", "step[s]", "neigh[s]",
               "ppe_asm[s]", "ppe_sol[s]", "other[s]", "ppe_it", "pairs/s", "B/particle");
   for (long target : o.particles) {
     const scenarios::Scenario s = dam_break_3d(target);
     geometry::SeedResult seed = geometry::seed_particles(s);
-    sim::IsphSolver solver(make_isph_config(s, seed));
+    const sim::PressureSolverType type = o.pressure_solver == "bicgstab"        ? sim::PressureSolverType::BiCGStabJacobi
+                                         : o.pressure_solver == "bicgstab-ilut" ? sim::PressureSolverType::BiCGStabIlu
+                                                                                : sim::PressureSolverType::ConjugateGradientJacobi;
+    sim::IsphSolver solver(make_isph_config(s, seed), sim::make_pressure_solver(type));
     sim::Particles& p = seed.particles;
     sim::PhaseTimes times;
     double iterations = 0.0, pairs = 0.0;

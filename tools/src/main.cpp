@@ -92,6 +92,8 @@ int run_main(int argc, char** argv) {
   bench->add_option("--threads", bench_args.threads, "OpenMP threads (default: all)")
       ->check(CLI::NonNegativeNumber)
       ->type_name("N");
+  bench->add_option("--pressure-solver", bench_args.pressure_solver, "cg (default), bicgstab or bicgstab-ilut")
+      ->check(CLI::IsMember({"cg", "bicgstab", "bicgstab-ilut"}));
 
   try {
     app.parse(argc, argv);
