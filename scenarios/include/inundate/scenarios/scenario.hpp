@@ -68,7 +68,7 @@ struct SolverSettings {
   double cfl = 0.2;                     // Δt ≤ cfl · h / |u|max
   double alpha = 0.01;                  // density-invariance relaxation in the PPE source, [0,1]
   double free_surface_beta = 0.97;      // n_i < beta · n0 → free surface
-  double ppe_tolerance = 1.0e-8;        // relative residual
+  double ppe_tolerance = 1.0e-6;        // relative residual |b − Ax|/|b|
   int ppe_max_iterations = 1000;
   bool shifting = true;
   double shifting_coefficient = 0.2;    // C_shift

@@ -17,7 +17,7 @@ struct IsphConfig {
   double cfl = 0.2;
   double alpha = 0.01;   // PPE source blend (density-invariance weight)
   double beta = 0.97;    // free surface when n_i < β n0
-  double ppe_tolerance = 1e-8;
+  double ppe_tolerance = 1e-6;
   int ppe_max_iterations = 1000;
 
   bool shifting = true;
