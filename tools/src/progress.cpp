@@ -189,7 +189,7 @@ void ProgressReporter::print_summary(const RunSummary& s) {
     info(printf_string("  failure: %lld offending particles in %s, last good state in %s",
                        static_cast<long long>(s.offending_particles), s.failure_particles_file.c_str(),
                        s.failure_state_file.c_str()));
-  info(printf_string("  outputs in %s: run.xdmf (%lld snapshot%s, open in ParaView), gauges.csv, summary.json%s",
+  info(printf_string("  outputs in %s: run.xdmf (%lld snapshot%s, open in ParaView), gauges.csv, steps.csv, summary.json%s",
                      s.out_dir.c_str(), static_cast<long long>(s.snapshots), s.snapshots == 1 ? "" : "s",
                      s.checkpoint_written ? ", checkpoint.h5" : ""));
 }
