@@ -252,7 +252,6 @@ SeedResult seed_particles(const sc::Scenario& s) {
   SeedResult out;
   sim::Particles& p = out.particles;
   p.dimension = dim;
-  std::vector<double> depth_of;
   for (long k = i0[2]; k <= i1[2]; ++k)
     for (long j = i0[1]; j <= i1[1]; ++j)
       for (long i = i0[0]; i <= i1[0]; ++i) {
@@ -284,7 +283,6 @@ SeedResult seed_particles(const sc::Scenario& s) {
           const double nn = sim::norm(n);
           if (nn > 0) n = n / nn;
           p.add(x, depth < dx ? sim::Kind::Wall : sim::Kind::Dummy, n);
-          depth_of.push_back(depth);
           continue;
         }
         if (clearance < 0.5 * dx - 1e-9 * dx) continue;
@@ -295,7 +293,6 @@ SeedResult seed_particles(const sc::Scenario& s) {
           if (!inside) continue;
           const std::size_t idx = p.add(x, sim::Kind::Fluid);
           p.velocity[idx] = w.velocity;
-          depth_of.push_back(0.0);
           ++w.count;
           break;
         }
