@@ -19,6 +19,11 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(SuiteSparse QUIET)
+# City data (geometry/ only): GDAL/OGR with PROJ, CGAL, OpenVDB (Debian ships its FindOpenVDB.cmake here).
+find_package(GDAL CONFIG REQUIRED)
+find_package(CGAL REQUIRED)
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 

@@ -8,6 +8,8 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libhdf5-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev libomp-dev hdf5-tools
+  libgdal-dev gdal-bin libcgal-dev libgmp-dev libmpfr-dev
+  libopenvdb-dev libboost-iostreams-dev libtbb-dev libblosc-dev
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -19,7 +19,7 @@ struct Transform {
   Vec rotation_deg{0, 0, 0};
 };
 
-enum class NodeType { Group, Box, Polygon, Water };
+enum class NodeType { Group, Box, Polygon, Water, Terrain, Buildings, Mesh, Sea, Domain, Debris, Gauge, Clip };
 
 // A box: axis-aligned in the node's own frame, from `min` to `max`.
 //  - as a solid (`hollow: false`): the box volume is solid, wall layers fill it from its surface inward;
@@ -44,6 +44,119 @@ struct WaterNode {
   Vec velocity{0, 0, 0};  // initial velocity
 };
 
+enum class GaugeType { Front, WaterLevel, Pressure };
+
+struct GaugeSpec {
+  std::string name;
+  GaugeType type = GaugeType::Pressure;
+  Vec position{0, 0, 0};   // pressure: the point; water_level: x (2D) or (x, y) (3D); front: origin
+  int axis = 0;            // front: 0 = x, 1 = y, 2 = z
+  double direction = 1.0;  // front: +1 looks for the largest coordinate along axis, -1 the smallest
+  int source_line = 0;
+};
+
+// ---- City node types (issue 3). Horizontal coordinates of city data come from its CRS: every input is
+// reprojected to the scenario's `crs` and shifted by `origin` into the local frame (x east, y north, z up;
+// in a 2D scenario the local 3D frame is cut along `section`, see VerticalSection below). File paths are stored
+// as written; relative ones resolve against the scenario file's folder (`resolve_path()`).
+
+// Ground: a GDAL raster, or analytic. z_local = value + vertical_offset.
+enum class TerrainSource { Raster, Plane, Slope };
+enum class Sampling { Bilinear, Nearest };
+struct TerrainNode {
+  TerrainSource source = TerrainSource::Raster;
+  std::string file;              // raster: any GDAL raster
+  std::string source_crs;        // raster: CRS to assign when the file has none or a wrong one ("" = the file's)
+  int band = 1;                  // raster band, 1-based
+  Sampling sampling = Sampling::Bilinear;
+  bool fill_nodata = false;      // nodata under the domain: fill by interpolation (true) or an error (false)
+  double vertical_offset = 0.0;  // m, added to every elevation (datum shifts)
+  // plane: z = elevation; slope: z = elevation + gradient · ((x, y) − at), in the local frame
+  double elevation = 0.0;
+  std::array<double, 2> at{0, 0};
+  std::array<double, 2> gradient{0, 0};  // dz/dx, dz/dy
+  double bottom = 0.0;           // 0: auto; else the depth (m) of solid kept below the lowest ground point
+};
+
+// Feature filters of an OGR vector source.
+struct VectorFilter {
+  std::string attribute;            // keep features whose `attribute` is one of `values` ("" = no filter)
+  std::vector<std::string> values;
+  std::optional<std::array<double, 4>> bbox;  // [xmin, ymin, xmax, ymax] in the local frame
+  double min_area = 0.0;            // m²; smaller footprints are dropped
+};
+
+// How tall a footprint is. `solid`: the features are 3D solids / PolyhedralSurfaces (PLATEAU lod1Solid),
+// used as they are; the other rules extrude 2D footprints from the ground under them.
+enum class HeightRule { Attribute, Storeys, RoofElevation, Solid };
+enum class BadHeight { Skip, Error };
+struct BuildingsNode {
+  std::string file;                   // any OGR vector source (GeoJSON, GeoPackage, Shapefile, CityGML, ...)
+  std::string layer;                  // "" = the first layer
+  std::string source_crs;             // "" = the layer's own CRS
+  HeightRule height_rule = HeightRule::Attribute;
+  std::string height_attribute = "height";  // attribute: height (m); storeys: storey count; roof_elevation: z
+  double storey_height = 3.0;         // m, for `storeys`
+  BadHeight bad_height = BadHeight::Skip;   // non-numeric, zero or negative heights: skip with a warning, or error
+  std::string id_attribute;           // "" = the feature id (FID); named in messages and kept for exposure
+  VectorFilter filter;
+};
+
+// A closed triangle mesh (OBJ, PLY, STL, OFF), vertices in the node's frame (after `scale`).
+struct MeshNode {
+  std::string file;
+  double scale = 1.0;
+  bool repair = true;  // try to close small holes / stitch borders; a mesh still open is an error
+};
+
+// A horizontal region: an axis-aligned box [min, max] in (x, y) (2D: the section coordinate s only,
+// in min[0]/max[0]) or a polygon; neither = everywhere.
+struct Region {
+  std::optional<std::array<double, 2>> min, max;
+  std::vector<std::array<double, 2>> polygon;
+  bool empty() const { return !min && polygon.empty(); }
+};
+
+// Water everywhere below `level` (local z; 2D: y) inside `region` and the domain, outside solids.
+struct SeaNode {
+  double level = 0.0;
+  Region region;
+  Vec velocity{0, 0, 0};
+};
+
+// The computational box, in the local frame; walls (solid layers outside the box) on the listed faces.
+struct DomainNode {
+  Vec min{0, 0, 0};
+  Vec max{0, 0, 0};
+  std::vector<std::string> walls;  // face names; default: every face but the top (ymax in 2D, zmax in 3D)
+};
+
+// A rigid debris body: its particles are tagged with a body id (bodies numbered in scene order from 0).
+enum class DebrisShape { Box, Mesh };
+struct DebrisNode {
+  DebrisShape shape = DebrisShape::Box;
+  Vec min{0, 0, 0}, max{0, 0, 0};  // box
+  std::string file;                // mesh
+  double density = 0.0;            // kg/m³; or mass (one of the two, > 0)
+  double mass = 0.0;               // kg
+  Vec velocity{0, 0, 0};
+  Vec angular_velocity{0, 0, 0};   // rad/s
+  std::string material = "default";
+};
+
+// A gauge placed in the scene: `coordinates` says how `gauge.position` is given. `lonlat` is
+// [longitude, latitude] (degrees, WGS 84) plus local z; `crs` is in the scenario CRS; `local` as other nodes.
+enum class GaugeCoordinates { Local, Crs, LonLat };
+struct GaugeNode {
+  GaugeSpec gauge;
+  GaugeCoordinates coordinates = GaugeCoordinates::Local;
+};
+
+// Restricts the data of its descendants (buildings, terrain, meshes) to a horizontal region.
+struct ClipNode {
+  Region region;
+};
+
 struct SceneNode {
   NodeType type = NodeType::Group;
   std::string name;  // optional; unique among siblings when given
@@ -51,6 +164,14 @@ struct SceneNode {
   BoxNode box;
   PolygonNode polygon;
   WaterNode water;
+  TerrainNode terrain;
+  BuildingsNode buildings;
+  MeshNode mesh;
+  SeaNode sea;
+  DomainNode domain;
+  DebrisNode debris;
+  GaugeNode gauge;
+  ClipNode clip;
   std::vector<SceneNode> children;
   int source_line = 0;  // 1-based line in the scenario file, for messages
 };
@@ -80,22 +201,18 @@ struct SolverSettings {
   int reorder_interval = 20;            // steps between reorders of particles by cell
 };
 
-enum class GaugeType { Front, WaterLevel, Pressure };
-
-struct GaugeSpec {
-  std::string name;
-  GaugeType type = GaugeType::Pressure;
-  Vec position{0, 0, 0};   // pressure: the point; water_level: x (2D) or (x, y) (3D); front: origin
-  int axis = 0;            // front: 0 = x, 1 = y, 2 = z
-  double direction = 1.0;  // front: +1 looks for the largest coordinate along axis, -1 the smallest
-  int source_line = 0;
-};
-
 struct OutputSettings {
   double snapshot_interval = 0.05;  // s of simulated time; 0 = none but the last
   int checkpoint_interval = 200;    // steps; 0 = none
   std::vector<GaugeSpec> gauges;
   double gauge_interval = 0.0;      // s; 0 = every step
+};
+
+// A 2D scenario of city data is the vertical section of the local 3D frame along the line from `from` to
+// `to` (local x, y): 2D x = distance along the line from `from`, 2D y = local z.
+struct VerticalSection {
+  std::array<double, 2> from{0, 0};
+  std::array<double, 2> to{0, 0};
 };
 
 struct Scenario {
@@ -109,6 +226,15 @@ struct Scenario {
   SolverSettings solver;
   OutputSettings outputs;
   std::vector<SceneNode> scene;
+  // City data (issue 3): the projected CRS (e.g. "EPSG:6677" or WKT) and the local origin in it (easting,
+  // northing; local z = CRS height). Required when the scene has terrain, buildings or CRS/lon-lat gauges.
+  std::string crs;
+  std::array<double, 2> origin{0, 0};
+  std::optional<VerticalSection> section;  // 2D only
+  double particle_limit = 5.0e7;   // `build` refuses a larger particle estimate unless forced
 };
+
+// A file path of the scenario, absolute: relative paths resolve against the scenario file's folder.
+std::string resolve_path(const Scenario& scenario, const std::string& path);
 
 }  // namespace inundate::scenarios
