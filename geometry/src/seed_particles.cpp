@@ -10,143 +10,11 @@
 #include <string>
 
 #include "inundate/simulation/neighbours.hpp"
+#include "city/city_scene.hpp"
+#include "solids.hpp"
 
 namespace inundate::geometry {
 namespace {
-
-using sim::Vec3;
-namespace sc = scenarios;
-
-Vec3 to_vec(const sc::Vec& v) { return {v[0], v[1], v[2]}; }
-
-// x_world = R x_local + t
-struct Affine {
-  std::array<double, 9> R{1, 0, 0, 0, 1, 0, 0, 0, 1};
-  Vec3 t{};
-  Vec3 apply(const Vec3& x) const {
-    return Vec3{R[0] * x.x + R[1] * x.y + R[2] * x.z, R[3] * x.x + R[4] * x.y + R[5] * x.z,
-                R[6] * x.x + R[7] * x.y + R[8] * x.z} + t;
-  }
-  Vec3 rotate(const Vec3& x) const { return apply(x) - t; }
-  Vec3 inverse(const Vec3& y) const {  // Rᵀ (y − t)
-    const Vec3 d = y - t;
-    return {R[0] * d.x + R[3] * d.y + R[6] * d.z, R[1] * d.x + R[4] * d.y + R[7] * d.z,
-            R[2] * d.x + R[5] * d.y + R[8] * d.z};
-  }
-  Affine then(const Affine& local) const {  // this ∘ local
-    Affine out;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        double s = 0.0;
-        for (int k = 0; k < 3; ++k) s += R[3 * i + k] * local.R[3 * k + j];
-        out.R[3 * i + j] = s;
-      }
-    out.t = apply(local.t);
-    return out;
-  }
-};
-
-Affine from_transform(const sc::Transform& tr) {
-  const double d2r = std::numbers::pi / 180.0;
-  const double ax = tr.rotation_deg[0] * d2r, ay = tr.rotation_deg[1] * d2r, az = tr.rotation_deg[2] * d2r;
-  const std::array<double, 9> Rx{1, 0, 0, 0, std::cos(ax), -std::sin(ax), 0, std::sin(ax), std::cos(ax)};
-  const std::array<double, 9> Ry{std::cos(ay), 0, std::sin(ay), 0, 1, 0, -std::sin(ay), 0, std::cos(ay)};
-  const std::array<double, 9> Rz{std::cos(az), -std::sin(az), 0, std::sin(az), std::cos(az), 0, 0, 0, 1};
-  auto mul = [](const std::array<double, 9>& a, const std::array<double, 9>& b) {
-    std::array<double, 9> c{};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        for (int k = 0; k < 3; ++k) c[3 * i + j] += a[3 * i + k] * b[3 * k + j];
-    return c;
-  };
-  Affine a;
-  a.R = mul(Rz, mul(Ry, Rx));
-  a.t = to_vec(tr.translation);
-  return a;
-}
-
-// Signed distance to an axis-aligned box (negative inside).
-double box_sdf(const Vec3& x, const Vec3& lo, const Vec3& hi, int dim) {
-  double outside2 = 0.0, inside = -std::numeric_limits<double>::max();
-  for (int d = 0; d < dim; ++d) {
-    const double c = 0.5 * (lo[d] + hi[d]), e = 0.5 * (hi[d] - lo[d]);
-    const double q = std::abs(x[d] - c) - e;
-    if (q > 0) outside2 += q * q;
-    inside = std::max(inside, q);
-  }
-  return outside2 > 0 ? std::sqrt(outside2) : inside;
-}
-
-// One solid of the scene, in its own frame. `wet_depth` is the distance from the side where fluid may
-// be (for a tank: the cavity), used to tell wall from dummy layers and to orient normals.
-struct Solid {
-  virtual ~Solid() = default;
-  virtual bool contains(const Vec3& local) const = 0;
-  virtual double wet_depth(const Vec3& local) const = 0;
-  virtual double clearance(const Vec3& local) const = 0;  // distance from a point outside to the solid
-  virtual void bounds(Vec3& lo, Vec3& hi) const = 0;
-  Affine frame;
-  std::string name;
-};
-
-struct SolidBox final : Solid {
-  Vec3 lo, hi;
-  int dim;
-  bool contains(const Vec3& x) const override { return box_sdf(x, lo, hi, dim) < 0.0; }
-  double wet_depth(const Vec3& x) const override { return -box_sdf(x, lo, hi, dim); }
-  double clearance(const Vec3& x) const override { return box_sdf(x, lo, hi, dim); }
-  void bounds(Vec3& a, Vec3& b) const override { a = lo; b = hi; }
-};
-
-// A tank: the walls around a cavity, `thickness` thick, open on the chosen faces.
-struct HollowBox final : Solid {
-  Vec3 lo, hi, outer_lo, outer_hi;
-  int dim;
-  bool contains(const Vec3& x) const override {
-    return box_sdf(x, outer_lo, outer_hi, dim) < 0.0 && box_sdf(x, lo, hi, dim) >= 0.0;
-  }
-  double wet_depth(const Vec3& x) const override { return box_sdf(x, lo, hi, dim); }
-  double clearance(const Vec3& x) const override {
-    return std::max(box_sdf(x, outer_lo, outer_hi, dim), -box_sdf(x, lo, hi, dim));
-  }
-  void bounds(Vec3& a, Vec3& b) const override { a = outer_lo; b = outer_hi; }
-};
-
-struct SolidPolygon final : Solid {
-  std::vector<std::array<double, 2>> v;
-  bool inside(const Vec3& x) const {  // even-odd rule
-    bool in = false;
-    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-      if ((v[i][1] > x.y) != (v[j][1] > x.y) &&
-          x.x < (v[j][0] - v[i][0]) * (x.y - v[i][1]) / (v[j][1] - v[i][1]) + v[i][0])
-        in = !in;
-    }
-    return in;
-  }
-  double edge_distance(const Vec3& x) const {
-    double best = std::numeric_limits<double>::max();
-    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-      const double ex = v[i][0] - v[j][0], ey = v[i][1] - v[j][1];
-      const double len2 = ex * ex + ey * ey;
-      double t = len2 > 0 ? ((x.x - v[j][0]) * ex + (x.y - v[j][1]) * ey) / len2 : 0.0;
-      t = std::clamp(t, 0.0, 1.0);
-      const double dx = x.x - (v[j][0] + t * ex), dy = x.y - (v[j][1] + t * ey);
-      best = std::min(best, std::sqrt(dx * dx + dy * dy));
-    }
-    return best;
-  }
-  bool contains(const Vec3& x) const override { return inside(x); }
-  double wet_depth(const Vec3& x) const override { return inside(x) ? edge_distance(x) : -edge_distance(x); }
-  double clearance(const Vec3& x) const override { return inside(x) ? -edge_distance(x) : edge_distance(x); }
-  void bounds(Vec3& a, Vec3& b) const override {
-    a = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0};
-    b = {-a.x, -a.y, 0};
-    for (const auto& p : v) {
-      a.x = std::min(a.x, p[0]); a.y = std::min(a.y, p[1]);
-      b.x = std::max(b.x, p[0]); b.y = std::max(b.y, p[1]);
-    }
-  }
-};
 
 struct WaterRegion {
   Affine frame;
@@ -158,6 +26,8 @@ struct WaterRegion {
 struct Scene {
   std::vector<std::unique_ptr<Solid>> solids;
   std::vector<WaterRegion> water;
+  std::vector<PlacedNode> city;  // terrain, buildings, mesh, sea, domain, debris, gauge nodes
+  std::vector<const sc::Region*> clips;  // of the node being collected and its ancestors
 };
 
 std::string node_label(const sc::SceneNode& n) {
@@ -206,8 +76,21 @@ void collect(const sc::SceneNode& node, const Affine& parent, const sc::Scenario
       out.water.push_back(w);
       break;
     }
+    case sc::NodeType::Clip:
+      out.clips.push_back(&node.clip.region);
+      break;
+    case sc::NodeType::Terrain:
+    case sc::NodeType::Buildings:
+    case sc::NodeType::Mesh:
+    case sc::NodeType::Sea:
+    case sc::NodeType::Domain:
+    case sc::NodeType::Debris:
+    case sc::NodeType::Gauge:
+      out.city.push_back({&node, frame, out.clips});
+      break;
   }
   for (const auto& child : node.children) collect(child, frame, s, thickness, out);
+  if (node.type == sc::NodeType::Clip) out.clips.pop_back();
 }
 
 void grow(Vec3& lo, Vec3& hi, const Affine& f, const Vec3& a, const Vec3& b, int dim) {
@@ -225,7 +108,7 @@ void grow(Vec3& lo, Vec3& hi, const Affine& f, const Vec3& a, const Vec3& b, int
 
 int solid_layers(double h_over_dx) { return static_cast<int>(std::ceil(2.0 * h_over_dx - 1e-9)); }
 
-SeedResult seed_particles(const sc::Scenario& s) {
+SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
   const int dim = s.dimension;
   const double dx = s.dx;
   const int layers = solid_layers(s.solver.h_over_dx);
@@ -233,15 +116,66 @@ SeedResult seed_particles(const sc::Scenario& s) {
   Scene scene;
   for (const auto& node : s.scene) collect(node, Affine{}, s, thickness, scene);
 
+  // City data: read, voxelised, and the estimate checked before any lattice point is seeded.
+  SeedResult out;
+  CityScene city;
+  if (!scene.city.empty()) {
+    city = build_city_scene(s, scene.city, thickness, options);
+    for (auto& solid : city.solids) scene.solids.push_back(std::move(solid));
+    out.crs_wkt = city.info.crs_wkt;
+    out.origin = city.info.origin;
+    out.ground = std::move(city.info.ground);
+    out.buildings = std::move(city.info.buildings);
+    out.gauges = std::move(city.info.gauges);
+    out.input_files = std::move(city.info.input_files);
+    out.estimated_particles = city.info.estimated_particles;
+    out.debris_bodies = city.bodies.size();
+    if (out.estimated_particles > s.particle_limit && !options.force) {
+      throw std::runtime_error("the scene would give about " + std::to_string(out.estimated_particles) +
+                               " particles, above particle_limit " + std::to_string(static_cast<std::size_t>(s.particle_limit)) +
+                               "; coarsen dx (the count scales as 1/dx^" + std::to_string(dim) +
+                               "), clip the domain, raise particle_limit, or pass --force");
+    }
+  }
+
   Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0};
   Vec3 hi{-lo.x, -lo.y, 0};
   if (dim == 3) { lo.z = lo.x; hi.z = hi.x; }
-  for (const auto& solid : scene.solids) {
-    Vec3 a, b;
-    solid->bounds(a, b);
-    grow(lo, hi, solid->frame, a, b, dim);
+  if (city.has_domain) {
+    // Nothing outside the domain and its walls.
+    lo = city.domain_lo - Vec3{thickness, thickness, dim == 3 ? thickness : 0.0};
+    hi = city.domain_hi + Vec3{thickness, thickness, dim == 3 ? thickness : 0.0};
+  } else {
+    for (const auto& solid : scene.solids) {
+      Vec3 a, b;
+      solid->bounds(a, b);
+      grow(lo, hi, solid->frame, a, b, dim);
+    }
+    for (const auto& w : scene.water) grow(lo, hi, w.frame, w.lo, w.hi, dim);
+    for (const auto& body : city.bodies) {
+      Vec3 a, b;
+      body->bounds(a, b);
+      grow(lo, hi, body->frame, a, b, dim);
+    }
   }
-  for (const auto& w : scene.water) grow(lo, hi, w.frame, w.lo, w.hi, dim);
+  const int vertical = dim == 3 ? 2 : 1;
+  auto inside_domain = [&](const Vec3& x) {
+    if (!city.has_domain) return true;
+    for (int d = 0; d < dim; ++d)
+      if (x[d] < city.domain_lo[d] || x[d] > city.domain_hi[d]) return false;
+    return true;
+  };
+  auto outward_normal = [&](const Solid& solid, const Vec3& x) {  // −∇(wet depth), central differences
+    Vec3 n{};
+    const double e = 0.25 * dx;
+    for (int d = 0; d < dim; ++d) {
+      Vec3 a = x, b = x;
+      a[d] += e; b[d] -= e;
+      n[d] = -(solid.wet_depth(solid.frame.inverse(a)) - solid.wet_depth(solid.frame.inverse(b))) / (2 * e);
+    }
+    const double nn = sim::norm(n);
+    return nn > 0 ? n / nn : n;
+  };
 
   // Lattice index range covering the bounds.
   std::array<long, 3> i0{0, 0, 0}, i1{0, 0, 0};
@@ -249,17 +183,32 @@ SeedResult seed_particles(const sc::Scenario& s) {
     i0[d] = static_cast<long>(std::floor(lo[d] / dx - 0.5)) - 1;
     i1[d] = static_cast<long>(std::ceil(hi[d] / dx - 0.5)) + 1;
   }
-  SeedResult out;
   sim::Particles& p = out.particles;
   p.dimension = dim;
+  std::vector<std::size_t> body_count(city.bodies.size(), 0);
   for (long k = i0[2]; k <= i1[2]; ++k)
     for (long j = i0[1]; j <= i1[1]; ++j)
       for (long i = i0[0]; i <= i1[0]; ++i) {
         const Vec3 x{(i + 0.5) * dx, (j + 0.5) * dx, dim == 3 ? (k + 0.5) * dx : 0.0};
+        if (city.has_domain && (x[0] < lo[0] || x[0] > hi[0] || x[1] < lo[1] || x[1] > hi[1] ||
+                                (dim == 3 && (x[2] < lo[2] || x[2] > hi[2]))))
+          continue;
         bool in_solid = false;
         double depth = -std::numeric_limits<double>::max();
         const Solid* deepest = nullptr;
         double clearance = std::numeric_limits<double>::max();
+        // Debris bodies first: every lattice point inside one is a body particle.
+        const Solid* body = nullptr;
+        for (const auto& b : city.bodies) {
+          const Vec3 l = b->frame.inverse(x);
+          if (b->contains(l)) { body = b.get(); break; }
+          clearance = std::min(clearance, b->clearance(l));
+        }
+        if (body != nullptr) {
+          p.add(x, sim::Kind::Body, outward_normal(*body, x), body->body);
+          ++body_count[static_cast<std::size_t>(body->body)];
+          continue;
+        }
         for (const auto& solid : scene.solids) {
           const Vec3 l = solid->frame.inverse(x);
           if (solid->contains(l)) {
@@ -272,28 +221,30 @@ SeedResult seed_particles(const sc::Scenario& s) {
         }
         if (in_solid) {
           if (depth > thickness) continue;  // deep inside: outside every kernel support
-          // Outward normal: −∇(wet depth) by central differences.
-          Vec3 n{};
-          const double e = 0.25 * dx;
-          for (int d = 0; d < dim; ++d) {
-            Vec3 a = x, b = x;
-            a[d] += e; b[d] -= e;
-            n[d] = -(deepest->wet_depth(deepest->frame.inverse(a)) - deepest->wet_depth(deepest->frame.inverse(b))) / (2 * e);
-          }
-          const double nn = sim::norm(n);
-          if (nn > 0) n = n / nn;
-          p.add(x, depth < dx ? sim::Kind::Wall : sim::Kind::Dummy, n);
+          p.add(x, depth < dx ? sim::Kind::Wall : sim::Kind::Dummy, outward_normal(*deepest, x));
           continue;
         }
         if (clearance < 0.5 * dx - 1e-9 * dx) continue;
+        bool seeded = false;
         for (auto& w : scene.water) {
           const Vec3 l = w.frame.inverse(x);
           bool inside = true;
           for (int d = 0; d < dim; ++d) inside = inside && l[d] >= w.lo[d] && l[d] < w.hi[d];
-          if (!inside) continue;
+          if (!inside || !inside_domain(x)) continue;
           const std::size_t idx = p.add(x, sim::Kind::Fluid);
           p.velocity[idx] = w.velocity;
           ++w.count;
+          seeded = true;
+          break;
+        }
+        if (seeded || !inside_domain(x)) continue;
+        for (auto& sea : city.seas) {
+          if (x[vertical] >= sea.level) continue;
+          const auto xy = horizontal_of(city, x);
+          if (!region_contains(*sea.region, xy[0], xy[1])) continue;
+          const std::size_t idx = p.add(x, sim::Kind::Fluid);
+          p.velocity[idx] = sea.velocity;
+          ++sea.count;
           break;
         }
       }
@@ -301,6 +252,38 @@ SeedResult seed_particles(const sc::Scenario& s) {
     if (w.count == 0)
       throw std::runtime_error("water node " + w.name + " holds no fluid particle (outside solids, at spacing " +
                                std::to_string(dx) + " m)");
+  for (const auto& sea : city.seas)
+    if (sea.count == 0)
+      throw std::runtime_error("sea node " + sea.name + " holds no fluid particle: nowhere inside the domain and its "
+                               "region is the ground below the level " + std::to_string(sea.level) + " m");
+  for (std::size_t b = 0; b < city.bodies.size(); ++b)
+    if (body_count[b] == 0)
+      throw std::runtime_error(city.bodies[b]->name + " holds no particle at spacing " + std::to_string(dx) + " m");
+
+  // Wall particles per building: the nearest building footprint of each wall particle above the ground.
+  if (!out.buildings.empty() && dim == 3) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != sim::Kind::Wall) continue;
+      const Vec3& x = p.position[i];
+      for (BuildingRecord& b : out.buildings) {
+        if (x.z < b.ground - dx || x.z > b.roof + dx || b.footprint.empty()) continue;
+        const auto& ring = b.footprint.front();
+        double best = std::numeric_limits<double>::max();
+        bool in = false;
+        for (std::size_t q = 0, r = ring.size() - 1; q < ring.size(); r = q++) {
+          const double ex = ring[q][0] - ring[r][0], ey = ring[q][1] - ring[r][1];
+          const double len2 = ex * ex + ey * ey;
+          double t = len2 > 0 ? ((x.x - ring[r][0]) * ex + (x.y - ring[r][1]) * ey) / len2 : 0.0;
+          t = std::clamp(t, 0.0, 1.0);
+          best = std::min(best, std::hypot(x.x - ring[r][0] - t * ex, x.y - ring[r][1] - t * ey));
+          if ((ring[q][1] > x.y) != (ring[r][1] > x.y) &&
+              x.x < (ring[r][0] - ring[q][0]) * (x.y - ring[q][1]) / (ring[r][1] - ring[q][1]) + ring[q][0])
+            in = !in;
+        }
+        if (in || best < dx) { ++b.wall_particles; break; }
+      }
+    }
+  }
 
   // Each dummy takes its pressure from the nearest wall particle.
   std::vector<sim::Vec3> wall_x;

@@ -9,26 +9,12 @@
 #include <string>
 
 #include "inundate/geometry/seed_particles.hpp"
+#include "process_memory.hpp"
 #include "inundate/simulation/isph/isph_solver.hpp"
 #include "inundate/tools/solver_setup.hpp"
 
 namespace inundate::tools {
 namespace {
-
-// Peak resident set size of this process (VmHWM), bytes.
-double peak_rss_bytes() {
-  std::ifstream f("/proc/self/status");
-  std::string key;
-  while (f >> key) {
-    if (key == "VmHWM:") {
-      double kb = 0;
-      f >> kb;
-      return kb * 1024.0;
-    }
-    std::getline(f, key);
-  }
-  return 0.0;
-}
 
 // A 3D dam break: tank 4 × 1 × 1.2 (in units of the column height a), water column a × 1 × 2a... scaled so
 // that the total particle count is about `target`.

@@ -1,4 +1,4 @@
-// The `inundate` command: `inundate run SCENARIO.yaml ...`, `inundate bench ...`.
+// The `inundate` command: `inundate run SCENARIO.yaml ...`, `inundate build ...`, `inundate bench ...`.
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -11,6 +11,7 @@
 
 #include "inundate/scenarios/scenario_loader.hpp"
 #include "inundate/tools/bench.hpp"
+#include "inundate/tools/build_case.hpp"
 #include "inundate/tools/run_scenario.hpp"
 
 #ifndef INUNDATE_VERSION
@@ -30,18 +31,53 @@ struct RunArguments {
   int threads = 0;
 };
 
+struct BuildArguments {
+  std::string scenario;
+  std::string out;
+  std::vector<std::string> sets;
+  bool force = false;
+};
+
 void print_error(const std::string& message) { std::fprintf(stderr, "error: %s\n", message.c_str()); }
 
-int run_command(const RunArguments& args) {
-  scenarios::Scenario scenario;
+// Loads the scenario with its overrides; prints the error and returns false on bad input.
+bool load(const std::string& file, const std::vector<std::string>& sets, scenarios::Scenario& scenario) {
   try {
     std::vector<scenarios::Override> overrides;
-    for (const auto& text : args.sets) overrides.push_back(scenarios::parse_override(text));
-    scenario = scenarios::load_scenario(args.scenario, overrides);
+    for (const auto& text : sets) overrides.push_back(scenarios::parse_override(text));
+    scenario = scenarios::load_scenario(file, overrides);
+    return true;
   } catch (const scenarios::ScenarioError& e) {
+    print_error(e.what());
+    return false;
+  }
+}
+
+int build_command(const BuildArguments& args) {
+  scenarios::Scenario scenario;
+  if (!load(args.scenario, args.sets, scenario)) return tools::kExitError;
+  const fs::path out = args.out.empty() ? fs::path("out") / scenario.name : fs::path(args.out);
+  tools::CaseBuildOptions options;
+  options.force = args.force;
+  options.log = [](std::string line) {
+    if (line.rfind("warning: ", 0) == 0) spdlog::warn(line.substr(9)); else spdlog::info(line);
+  };
+  try {
+    // A build always builds: an old case.h5 is replaced.
+    std::error_code ec;
+    fs::remove(out / "case.h5", ec);
+    const tools::PreparedCase prepared = tools::prepare_case(scenario, out, options);
+    for (const std::string& line : tools::describe_case(prepared)) std::printf("%s\n", line.c_str());
+  } catch (const std::exception& e) {
     print_error(e.what());
     return tools::kExitError;
   }
+  return 0;
+}
+
+int run_command(const RunArguments& args) {
+  scenarios::Scenario scenario;
+  if (!load(args.scenario, args.sets, scenario)) return tools::kExitError;
   tools::RunOptions options;
   options.out_dir = args.out.empty() ? fs::path("out") / scenario.name : fs::path(args.out);
   options.resume = args.resume;
@@ -81,6 +117,21 @@ int run_main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->type_name("N");
 
+  BuildArguments build_args;
+  CLI::App* build = app.add_subcommand("build", "turn a scenario's scene into particles (case.h5, preview.png)");
+  build->footer(
+      "Writes DIR/case.h5 (particles, kinds, normals, body ids, CRS, origin, ground grid, buildings) and\n"
+      "DIR/preview.png; prints counts by kind, the bounding box and memory and run-time estimates.\n"
+      "`inundate run` with the same DIR reuses the case while the scenario's geometry and input files are unchanged.");
+  build->add_option("scenario", build_args.scenario, "scenario file (YAML, see scenarios/FORMAT.md)")
+      ->required()
+      ->type_name("SCENARIO.yaml");
+  build->add_option("--out", build_args.out, "output directory (default: out/<scenario name>)")->type_name("DIR");
+  build->add_option("--set", build_args.sets, "override a value of the scenario (repeatable)")
+      ->type_name("PATH=VALUE")
+      ->allow_extra_args(false);
+  build->add_flag("--force", build_args.force, "build even when the particle estimate exceeds particle_limit");
+
   tools::BenchOptions bench_args;
   CLI::App* bench = app.add_subcommand("bench", "time solver steps on generated cases");
   bench->add_option("--particles", bench_args.particles, "particle counts (default: 100000 1000000)")
@@ -109,6 +160,7 @@ int run_main(int argc, char** argv) {
   spdlog::set_default_logger(logger);
 
   if (run->parsed()) return run_command(run_args);
+  if (build->parsed()) return build_command(build_args);
   if (bench->parsed()) return tools::run_bench(bench_args);
   return 2;
 }

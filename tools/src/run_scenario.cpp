@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "inundate/geometry/seed_particles.hpp"
+#include "inundate/tools/build_case.hpp"
 #include "inundate/scenarios/scenario_loader.hpp"
 #include "inundate/simulation/gauges.hpp"
 #include "inundate/simulation/io/checkpoint.hpp"
@@ -204,12 +205,20 @@ RunResult Run::execute() {
 }
 
 void Run::seed_and_build_solver() {
-  seed_ = geometry::seed_particles(scenario_);
+  CaseBuildOptions case_options;
+  case_options.log = [this](std::string line) {
+    if (line.rfind("warning: ", 0) == 0) progress_.warn(line.substr(9)); else progress_.info(line);
+  };
+  PreparedCase prepared = prepare_case(scenario_, paths_.dir, case_options);
+  for (const std::string& line : describe_case(prepared)) progress_.info(line);
+  seed_ = std::move(prepared.seed);
   const sim::IsphConfig config = make_isph_config(scenario_, seed_);
   auto pressure_solver = sim::make_pressure_solver(sim::PressureSolverType::ConjugateGradientJacobi);
   pressure_solver_name_ = pressure_solver->name();
   solver_ = std::make_unique<sim::IsphSolver>(config, std::move(pressure_solver));
-  auto gauges = make_gauges(scenario_);
+  scenarios::Scenario with_node_gauges = scenario_;
+  for (const auto& g : seed_.gauges) with_node_gauges.outputs.gauges.push_back(g);
+  auto gauges = make_gauges(with_node_gauges);
   for (const auto& g : gauges) gauge_names_.push_back(g.name);
   sampler_ = std::make_unique<sim::GaugeSampler>(std::move(gauges), solver_->kernel(), scenario_.dx);
 }

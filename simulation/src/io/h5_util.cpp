@@ -265,6 +265,7 @@ std::vector<T> read_dataset(hid_t loc, const char* name, std::size_t rows, std::
   template std::vector<T> read_dataset<T>(hid_t, const char*, std::size_t, std::size_t, const std::string&,  \
                                           std::string_view);
 INUNDATE_IO_INSTANTIATE(double)
+INUNDATE_IO_INSTANTIATE(float)
 INUNDATE_IO_INSTANTIATE(std::int64_t)
 INUNDATE_IO_INSTANTIATE(std::int32_t)
 INUNDATE_IO_INSTANTIATE(std::uint8_t)

@@ -74,6 +74,12 @@ template <> struct H5Traits<double> {
   static constexpr H5T_class_t cls = H5T_FLOAT;
   static constexpr const char* name = "float64";
 };
+template <> struct H5Traits<float> {
+  static hid_t mem() { return H5T_NATIVE_FLOAT; }
+  static hid_t file() { return H5T_IEEE_F32LE; }
+  static constexpr H5T_class_t cls = H5T_FLOAT;
+  static constexpr const char* name = "float32";
+};
 template <> struct H5Traits<std::int64_t> {
   static hid_t mem() { return H5T_NATIVE_INT64; }
   static hid_t file() { return H5T_STD_I64LE; }

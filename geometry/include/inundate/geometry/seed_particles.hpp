@@ -1,7 +1,16 @@
 #pragma once
-// Scene graph → particles on the lattice x = (i + ½) Δx: fluid in water regions (at least Δx/2 from any
-// solid), solid particles in `layers` layers inside every solid — the first layer `wall` (in the PPE),
-// deeper ones `dummy` (pressure from their nearest wall particle), with outward normals.
+// Scene graph → particles on the lattice x = (i + ½) Δx: fluid in water regions and below the sea level
+// (at least Δx/2 from any solid), solid particles in `layers` layers inside every solid — the first layer
+// `wall`, deeper ones `dummy` — with outward normals, and body particles filling every debris node.
+// City data (terrain, buildings, meshes) are read through GDAL/OGR/CGAL and voxelised by OpenVDB into one
+// signed distance field in the local frame; see scenarios/FORMAT.md for the node types.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
 #include "inundate/scenarios/scenario.hpp"
 #include "inundate/simulation/particles.hpp"
 
@@ -10,12 +19,45 @@ namespace inundate::geometry {
 // Solid layers needed to fill the kernel support 2h: ceil(2 h/Δx).
 int solid_layers(double h_over_dx);
 
+// Ground elevation without buildings on a regular grid of the local frame (row-major, j * nx + i; cell
+// centres at (x0 + i·cell, y0 + j·cell)); in a 2D section, ny = 1 and x runs along the section.
+struct GroundGrid {
+  double x0 = 0, y0 = 0, cell = 0;
+  int nx = 0, ny = 0;
+  std::vector<float> z;
+  bool empty() const { return z.empty(); }
+};
+
+// A building as the case keeps it (for exposure products later).
+struct BuildingRecord {
+  std::string id;
+  std::map<std::string, std::string> attributes;
+  std::vector<std::vector<std::array<double, 2>>> footprint;  // local x, y; outer ring(s) then holes
+  double ground = 0, roof = 0;
+  std::size_t wall_particles = 0;
+};
+
+struct SeedOptions {
+  bool force = false;                              // seed even above scenario.particle_limit
+  std::function<void(const std::string&)> warn;    // notes on skipped/repaired input; ignored when empty
+};
+
 struct SeedResult {
   sim::Particles particles;
   sim::Vec3 bounds_min, bounds_max;  // of all particles
+  // City data (empty for analytic scenes):
+  std::string crs_wkt;
+  std::array<double, 2> origin{0, 0};
+  GroundGrid ground;
+  std::vector<BuildingRecord> buildings;
+  std::vector<scenarios::GaugeSpec> gauges;  // from gauge nodes, in the simulation frame
+  std::vector<std::string> input_files;      // every file read, absolute
+  std::size_t estimated_particles = 0;       // the estimate made before seeding (city scenes; else 0)
+  std::size_t debris_bodies = 0;
 };
 
-// Throws std::runtime_error (naming the node) when a node yields no particles.
-SeedResult seed_particles(const scenarios::Scenario& scenario);
+// Throws std::runtime_error naming the node (or the file and feature for city data) when the input is
+// unusable, a node yields no particles, or the estimate exceeds scenario.particle_limit without force.
+SeedResult seed_particles(const scenarios::Scenario& scenario, const SeedOptions& options = {});
 
 }  // namespace inundate::geometry
