@@ -19,8 +19,14 @@ void ensure_gdal_registered() {
 void parse_crs(const std::string& crs, OGRSpatialReference& srs, const std::string& what) {
   ensure_gdal_registered();
   if (crs.empty()) throw CityDataError(what + ": no CRS given");
-  if (srs.SetFromUserInput(crs.c_str()) != OGRERR_NONE)
-    throw CityDataError(what + ": cannot parse the CRS '" + crs + "'");
+  CPLErrorReset();
+  CPLPushErrorHandler(CPLQuietErrorHandler);  // the reason goes into the exception instead
+  const OGRErr err = srs.SetFromUserInput(crs.c_str());
+  CPLPopErrorHandler();
+  if (err != OGRERR_NONE) {
+    const std::string why = CPLGetLastErrorMsg();
+    throw CityDataError(what + ": cannot parse the CRS '" + crs + "'" + (why.empty() ? "" : " (" + why + ")"));
+  }
   srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
 }
 

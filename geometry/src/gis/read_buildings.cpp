@@ -291,7 +291,10 @@ BuildingsResult read_buildings(const scenarios::BuildingsNode& node, const std::
     } else {
       std::unique_ptr<OGRGeometry> g2(geom->clone());
       g2->flattenTo2D();
-      if (!g2->IsValid()) {
+      CPLPushErrorHandler(CPLQuietErrorHandler);  // GEOS reports the self-intersection; we warn below
+      const bool valid_as_read = g2->IsValid();
+      CPLPopErrorHandler();
+      if (!valid_as_read) {
         std::unique_ptr<OGRGeometry> valid(g2->MakeValid());
         if (!valid || valid->IsEmpty()) {
           skip("its footprint is invalid and MakeValid cannot repair it");

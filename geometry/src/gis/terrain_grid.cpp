@@ -124,7 +124,9 @@ HeightGrid terrain_grid(const scenarios::TerrainNode& node, const std::string& f
   view->SetGeoTransform(gt);
   view->SetSpatialRef(&srs);
 
-  const std::string what = file + " (CRS " + (node.source_crs.empty() ? std::string(srs.GetName()) : node.source_crs) + ")";
+  const char* srs_name = srs.GetName();
+  const std::string what =
+      file + " (CRS " + (node.source_crs.empty() ? std::string(srs_name ? srs_name : "of the file") : node.source_crs) + ")";
   gis::ToLocal to_local(srs, frame, what);
   if (auto ext = local_extent(gt, src->GetRasterXSize(), src->GetRasterYSize(), to_local)) {
     if (ext->xmax <= area.xmin || ext->xmin >= area.xmax || ext->ymax <= area.ymin || ext->ymin >= area.ymax)
