@@ -4,8 +4,10 @@
 // schema that overrides navigate, so the four cannot drift apart.
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -200,15 +202,118 @@ Field<T> vector_field(std::string key, Vec T::*member, VectorDefault defaults, N
 }
 
 template <class T, class S>
-Field<T> section_field(std::string key, S T::*member, const Section<S>& section) {
+Field<T> section_field(std::string key, S T::*member, const Section<S>& section, Need need = Need::Optional) {
   Field<T> field;
-  field.shape = {key, Shape::Map, false, "a map", &section.schema()};
+  field.shape = {key, Shape::Map, need == Need::Required, "a map", &section.schema()};
   field.read = [member, &section](const Value& value, T& target) { section.read(value, target.*member); };
   field.set_default = [member, &section](T& target, int dimension) { section.set_defaults(target.*member, dimension); };
   field.write = [member, &section](YAML::Emitter& out, const T& source, int dimension) {
     out << YAML::BeginMap;
     section.write(out, source.*member, dimension);
     out << YAML::EndMap;
+  };
+  return field;
+}
+
+// A nested map whose keys fill members of the same struct (buildings `height: {rule, attribute, ...}`).
+template <class T>
+Field<T> inline_section_field(std::string key, const Section<T>& section) {
+  Field<T> field;
+  field.shape = {key, Shape::Map, false, "a map", &section.schema()};
+  field.read = [&section](const Value& value, T& target) { section.read(value, target); };
+  field.set_default = [&section](T& target, int dimension) { section.set_defaults(target, dimension); };
+  field.write = [&section](YAML::Emitter& out, const T& source, int dimension) {
+    out << YAML::BeginMap;
+    section.write(out, source, dimension);
+    out << YAML::EndMap;
+  };
+  return field;
+}
+
+// An optional nested map: absent = nullopt, and then not written.
+template <class T, class S>
+Field<T> optional_section_field(std::string key, std::optional<S> T::*member, const Section<S>& section) {
+  Field<T> field;
+  field.shape = {key, Shape::Map, false, "a map", &section.schema()};
+  field.read = [member, &section](const Value& value, T& target) {
+    S part;
+    section.read(value, part);
+    target.*member = part;
+  };
+  field.write = [member, &section](YAML::Emitter& out, const T& source, int dimension) {
+    out << YAML::BeginMap;
+    section.write(out, *(source.*member), dimension);
+    out << YAML::EndMap;
+  };
+  field.written_if = [member](const T& source) { return (source.*member).has_value(); };
+  return field;
+}
+
+// A field of a struct held in member `part` of T, as a field of T (gauge nodes reuse the gauge fields).
+template <class T, class P>
+Field<T> part_field(P T::*part, Field<P> inner) {
+  Field<T> field;
+  field.shape = inner.shape;
+  field.read = [part, read = inner.read](const Value& value, T& target) { read(value, target.*part); };
+  if (inner.set_default) {
+    field.set_default = [part, set = inner.set_default](T& target, int dimension) { set(target.*part, dimension); };
+  }
+  field.write = [part, write = inner.write](YAML::Emitter& out, const T& source, int dimension) {
+    write(out, source.*part, dimension);
+  };
+  if (inner.written_if) {
+    field.written_if = [part, when = inner.written_if](const T& source) { return when(source.*part); };
+  }
+  return field;
+}
+
+template <class T>
+Field<T> written_when(Field<T> field, std::function<bool(const T&)> condition) {
+  field.written_if = std::move(condition);
+  return field;
+}
+
+using Point2 = std::array<double, 2>;
+
+inline std::vector<double> two_zeros(int) { return {0.0, 0.0}; }
+
+inline void emit_point2(YAML::Emitter& out, const Point2& point) { emit_vector(out, Vec{point[0], point[1], 0.0}, 2); }
+
+// Exactly 2 numbers whatever the dimension (horizontal local x, y; origin easting, northing); `note`
+// names them for messages: "x, y".
+template <class T>
+Field<T> point2_field(std::string key, Point2 T::*member, std::string note, Need need = Need::Optional) {
+  Field<T> field;
+  field.shape = {key, Shape::Vector, need == Need::Required, "a list of 2 numbers [" + note + "]", nullptr, two_zeros};
+  field.read = [member, note](const Value& value, T& target) {
+    const Vec read = read_vector(value, 2, note);
+    target.*member = {read[0], read[1]};
+  };
+  field.write = [member](YAML::Emitter& out, const T& source, int) { emit_point2(out, source.*member); };
+  return field;
+}
+
+template <class T>
+Field<T> optional_point2_field(std::string key, std::optional<Point2> T::*member, std::string note) {
+  Field<T> field;
+  field.shape = {key, Shape::Vector, false, "a list of 2 numbers [" + note + "]", nullptr, two_zeros};
+  field.read = [member, note](const Value& value, T& target) {
+    const Vec read = read_vector(value, 2, note);
+    target.*member = Point2{read[0], read[1]};
+  };
+  field.write = [member](YAML::Emitter& out, const T& source, int) { emit_point2(out, *(source.*member)); };
+  field.written_if = [member](const T& source) { return (source.*member).has_value(); };
+  return field;
+}
+
+// A file path, stored as written (resolve_path() makes it absolute); never empty.
+template <class T>
+Field<T> file_field(std::string key, std::string T::*member, std::string what, Need need = Need::Optional) {
+  Field<T> field = string_field(std::move(key), member, need);
+  field.shape.expected = "a file path (" + what + ")";
+  field.read = [member, what](const Value& value, T& target) {
+    target.*member = read_string(value);
+    if ((target.*member).empty()) value.fail("the file name is empty; expected a file path (" + what + ")");
   };
   return field;
 }

@@ -114,7 +114,7 @@ const MapSchema& node_common_schema() {
 
 std::vector<SceneNode> read_scene(const Value& scene) {
   if (scene.is_null() || (scene.is_list() && scene.size() == 0)) {
-    scene.fail("the scene is empty; expected a list of nodes with at least one water node");
+    scene.fail("the scene is empty; expected a list of nodes with at least one water or sea node");
   }
   std::vector<SceneNode> nodes = read_nodes(scene, scene.path());
   check_scene_has_water(scene, nodes);

@@ -15,7 +15,7 @@ namespace inundate::scenarios {
 // The keys every node has, whatever its type: type, name, transform, children.
 const MapSchema& node_common_schema();
 
-// The `scene` list: non-empty, with at least one water node somewhere in it.
+// The `scene` list: non-empty, with at least one water or sea node somewhere in it.
 std::vector<SceneNode> read_scene(const Value& scene);
 void write_nodes(YAML::Emitter& out, const std::vector<SceneNode>& nodes, int dimension);
 

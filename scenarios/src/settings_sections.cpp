@@ -1,5 +1,7 @@
 #include "settings_sections.hpp"
 
+#include <cmath>
+
 #include "scene_reader.hpp"
 #include "validation.hpp"
 
@@ -16,8 +18,6 @@ Choices<GaugeType> gauge_types() {
 }
 
 Choices<int> axes() { return {{"x", 0}, {"y", 1}, {"z", 2}}; }
-
-std::vector<double> three_zeros(int) { return {0.0, 0.0, 0.0}; }
 
 Field<Scenario> scenario_name_field() {
   Field<Scenario> field = string_field("name", &Scenario::name, Need::Required);
@@ -111,41 +111,17 @@ void check_gauge_axis(const MapView& map, const GaugeSpec& gauge) {
   map.find("axis")->fail("axis z does not exist in 2D; expected x or y");
 }
 
-// In 2D a rotation is the angle about z: one number, or three with the x and y angles 0.
-Vec read_rotation(const Value& value) {
-  if (value.dimension() == 3) return read_vector(value, 3, "degrees about x, y and z");
-  if (value.is_scalar()) return Vec{0, 0, read_number(value)};
-  if (!value.is_list() || value.size() != 3) {
-    value.fail("expected a single number (degrees about z) or a list of 3 numbers with x and y 0, got " +
-               value.describe());
-  }
-  const Vec rotation = read_vector(value, 3);
-  for (std::size_t axis = 0; axis < 2; ++axis) {
-    if (rotation[axis] != 0.0) {
-      value.element(axis).fail("a 2D scenario can only rotate about z; expected 0 here (or a single number, the "
-                               "angle about z)");
-    }
-  }
-  return rotation;
-}
-
-void write_rotation(YAML::Emitter& out, const Vec& rotation, int dimension) {
-  if (dimension == 2 && rotation[0] == 0.0 && rotation[1] == 0.0) {
-    emit_number(out, rotation[2]);
-  } else {
-    emit_vector(out, rotation, 3);
-  }
-}
-
 Field<Transform> rotation_field() {
   Field<Transform> field;
   field.shape.name = "rotation";
   field.shape.shape = Shape::ScalarOrVector;
   field.shape.expected = "degrees about x, y, z (a list of 3), or in 2D one number about z";
   field.shape.default_vector = three_zeros;
-  field.read = [](const Value& value, Transform& transform) { transform.rotation_deg = read_rotation(value); };
+  field.read = [](const Value& value, Transform& transform) {
+    transform.rotation_deg = read_about_axes(value, {"degrees", "rotate", "angle"});
+  };
   field.write = [](YAML::Emitter& out, const Transform& transform, int dimension) {
-    write_rotation(out, transform.rotation_deg, dimension);
+    write_about_axes(out, transform.rotation_deg, dimension);
   };
   return field;
 }
@@ -157,9 +133,133 @@ void check_initial_time_step(const MapView& map, const SolverSettings& solver) {
              format_number(solver.dt_max) + "); expected 0 <= dt_initial <= dt_max");
 }
 
-void check_scenario(const MapView& map, const Scenario& scenario) { check_dx_fits_domain(map, scenario); }
+Choices<GaugeCoordinates> gauge_coordinates() {
+  return {{"local", GaugeCoordinates::Local}, {"crs", GaugeCoordinates::Crs}, {"lonlat", GaugeCoordinates::LonLat}};
+}
+
+// Local positions have one number per dimension; crs and lonlat ones are a horizontal point of the CRS (or
+// WGS 84) plus local z, three numbers in 2D too (the point is projected onto the section).
+Field<GaugeNode> gauge_node_position_field() {
+  Field<GaugeNode> field;
+  field.shape = {"position",
+                 Shape::Vector,
+                 true,
+                 "a list of one number per dimension (coordinates crs: [easting, northing, z], lonlat: [longitude, "
+                 "latitude, z])",
+                 nullptr,
+                 zeros};
+  field.read = [](const Value& value, GaugeNode& node) {
+    switch (node.coordinates) {
+      case GaugeCoordinates::Local:
+        node.gauge.position = read_vector(value, value.dimension(), "one per dimension");
+        return;
+      case GaugeCoordinates::Crs:
+        node.gauge.position = read_vector(value, 3, "easting, northing, z for coordinates: crs");
+        return;
+      case GaugeCoordinates::LonLat:
+        node.gauge.position = read_vector(value, 3, "longitude, latitude, z for coordinates: lonlat");
+        return;
+    }
+  };
+  field.write = [](YAML::Emitter& out, const GaugeNode& node, int dimension) {
+    emit_vector(out, node.gauge.position, node.coordinates == GaugeCoordinates::Local ? dimension : 3);
+  };
+  return field;
+}
+
+void check_gauge_node(const MapView& map, const GaugeNode& node) {
+  check_gauge_axis(map, node.gauge);
+  if (node.coordinates != GaugeCoordinates::LonLat) return;
+  const Value position = *map.find("position");
+  if (std::abs(node.gauge.position[0]) > 180.0) {
+    position.element(0).fail("longitude " + format_number(node.gauge.position[0]) +
+                             " is out of range; allowed: -180 <= longitude <= 180 (degrees)");
+  }
+  if (std::abs(node.gauge.position[1]) > 90.0) {
+    position.element(1).fail("latitude " + format_number(node.gauge.position[1]) +
+                             " is out of range; allowed: -90 <= latitude <= 90 (degrees)");
+  }
+}
+
+Field<Scenario> crs_field() {
+  Field<Scenario> field = string_field("crs", &Scenario::crs);
+  field.shape.expected = "an EPSG code (EPSG:6677) or WKT";
+  field.read = [](const Value& value, Scenario& scenario) {
+    scenario.crs = read_string(value);
+    if (scenario.crs.empty()) value.fail("the crs is empty; expected an EPSG code (EPSG:6677) or WKT, or no crs key");
+  };
+  field.written_if = [](const Scenario& scenario) { return !scenario.crs.empty(); };
+  return field;
+}
+
+void check_vertical_section(const MapView& map, const VerticalSection& section) {
+  if (section.from != section.to) return;
+  map.find("to")->fail("to is the same point as from; expected two different points [x, y] (the section is the "
+                       "vertical plane through them)");
+}
+
+const Section<VerticalSection>& vertical_section_section() {
+  static const Section<VerticalSection> section(
+      "in section",
+      {
+          point2_field("from", &VerticalSection::from, "x, y", Need::Required),
+          point2_field("to", &VerticalSection::to, "x, y", Need::Required),
+      },
+      check_vertical_section);
+  return section;
+}
+
+Field<Scenario> vertical_section_field() {
+  Field<Scenario> field = optional_section_field("section", &Scenario::section, vertical_section_section());
+  field.shape.expected = "a map {from: [x, y], to: [x, y]}";
+  field.read = [](const Value& value, Scenario& scenario) {
+    if (value.dimension() != 2) {
+      value.fail("a section applies only to 2D scenarios (it is the vertical cut of the 3D city that a 2D scenario "
+                 "simulates); expected no section with dimension: " +
+                 std::to_string(value.dimension()));
+    }
+    VerticalSection section;
+    vertical_section_section().read(value, section);
+    scenario.section = section;
+  };
+  return field;
+}
+
+void check_scenario(const MapView& map, const Scenario& scenario) {
+  check_city_scene(map, scenario);
+  check_dx_fits_domain(map, scenario);
+}
 
 }  // namespace
+
+std::vector<double> three_zeros(int) { return {0.0, 0.0, 0.0}; }
+
+// In 2D only the z component: one number, or three with the x and y components 0.
+Vec read_about_axes(const Value& value, const AxesWords& words) {
+  const std::string unit = words.unit;
+  if (value.dimension() == 3) return read_vector(value, 3, unit + " about x, y and z");
+  if (value.is_scalar()) return Vec{0, 0, read_number(value)};
+  if (!value.is_list() || value.size() != 3) {
+    value.fail("expected a single number (" + unit + " about z) or a list of 3 numbers with x and y 0, got " +
+               value.describe());
+  }
+  const Vec components = read_vector(value, 3);
+  for (std::size_t axis = 0; axis < 2; ++axis) {
+    if (components[axis] != 0.0) {
+      value.element(axis).fail(std::string("a 2D scenario can only ") + words.verb +
+                               " about z; expected 0 here (or a single number, the " + words.noun + " about z)");
+    }
+  }
+  return components;
+}
+
+void write_about_axes(YAML::Emitter& out, const Vec& components, int dimension) {
+  if (dimension == 2 && components[0] == 0.0 && components[1] == 0.0) {
+    emit_number(out, components[2]);
+  } else {
+    emit_vector(out, components, 3);
+  }
+}
 
 std::vector<double> default_gravity(int dimension) {
   if (dimension == 3) return {0.0, 0.0, -9.81};
@@ -181,6 +281,10 @@ const Section<Scenario>& scenario_section() {
           number_field("dx", &Scenario::dx, Range::positive(), Need::Required),
           number_field("duration", &Scenario::duration, Range::positive(), Need::Required),
           vector_field("gravity", &Scenario::gravity, default_gravity),
+          crs_field(),
+          point2_field("origin", &Scenario::origin, "easting, northing"),
+          vertical_section_field(),
+          number_field("particle_limit", &Scenario::particle_limit, Range::positive()),
           section_field("fluid", &Scenario::fluid, fluid_section()),
           section_field("solver", &Scenario::solver, solver_section()),
           section_field("outputs", &Scenario::outputs, outputs_section()),
@@ -246,6 +350,20 @@ const Section<GaugeSpec>& gauge_section() {
                                               direction_field(),
                                           },
                                           check_gauge_axis);
+  return section;
+}
+
+const Section<GaugeNode>& gauge_node_section() {
+  static const Section<GaugeNode> section(
+      "in a gauge node",
+      {
+          part_field(&GaugeNode::gauge, choice_field("kind", &GaugeSpec::type, gauge_types(), Need::Required)),
+          choice_field("coordinates", &GaugeNode::coordinates, gauge_coordinates()),
+          gauge_node_position_field(),
+          part_field(&GaugeNode::gauge, choice_field("axis", &GaugeSpec::axis, axes())),
+          part_field(&GaugeNode::gauge, direction_field()),
+      },
+      check_gauge_node);
   return section;
 }
 

@@ -173,7 +173,8 @@ TEST(Overrides, ValuesAreCheckedLikeTheFile) {
        "--set scene.basin.tank.max.1: min y (0) is not below max y (-1); expected min < "
        "max in every component"},
       {"scene.basin.ramp.type=circle",
-       "--set scene.basin.ramp.type: unknown node type 'circle'; expected one of: group, box, polygon, water"},
+       "--set scene.basin.ramp.type: unknown node type 'circle'; expected one of: group, box, polygon, water, "
+       "domain, terrain, buildings, mesh, sea, debris, gauge, clip"},
       {"scene.basin.ramp.name=tank",
        "--set scene.basin.ramp.name: duplicate node name 'tank' (also on line 26); expected unique names among "
        "sibling nodes"},

@@ -75,6 +75,83 @@ inline void expect_same_node(const SceneNode& a, const SceneNode& b) {
       expect_same_vec(a.water.max, b.water.max, "water.max");
       expect_same_vec(a.water.velocity, b.water.velocity, "water.velocity");
       break;
+    case NodeType::Terrain: {
+      const TerrainNode& t = a.terrain;
+      const TerrainNode& u = b.terrain;
+      EXPECT_EQ(t.source, u.source);
+      EXPECT_EQ(t.file, u.file);
+      EXPECT_EQ(t.source_crs, u.source_crs);
+      EXPECT_EQ(t.band, u.band);
+      EXPECT_EQ(t.sampling, u.sampling);
+      EXPECT_EQ(t.fill_nodata, u.fill_nodata);
+      EXPECT_EQ(t.vertical_offset, u.vertical_offset);
+      EXPECT_EQ(t.elevation, u.elevation);
+      EXPECT_EQ(t.at, u.at);
+      EXPECT_EQ(t.gradient, u.gradient);
+      EXPECT_EQ(t.bottom, u.bottom);
+      break;
+    }
+    case NodeType::Buildings: {
+      const BuildingsNode& c = a.buildings;
+      const BuildingsNode& d = b.buildings;
+      EXPECT_EQ(c.file, d.file);
+      EXPECT_EQ(c.layer, d.layer);
+      EXPECT_EQ(c.source_crs, d.source_crs);
+      EXPECT_EQ(c.height_rule, d.height_rule);
+      EXPECT_EQ(c.height_attribute, d.height_attribute);
+      EXPECT_EQ(c.storey_height, d.storey_height);
+      EXPECT_EQ(c.bad_height, d.bad_height);
+      EXPECT_EQ(c.id_attribute, d.id_attribute);
+      EXPECT_EQ(c.filter.attribute, d.filter.attribute);
+      EXPECT_EQ(c.filter.values, d.filter.values);
+      EXPECT_EQ(c.filter.bbox, d.filter.bbox);
+      EXPECT_EQ(c.filter.min_area, d.filter.min_area);
+      break;
+    }
+    case NodeType::Mesh:
+      EXPECT_EQ(a.mesh.file, b.mesh.file);
+      EXPECT_EQ(a.mesh.scale, b.mesh.scale);
+      EXPECT_EQ(a.mesh.repair, b.mesh.repair);
+      break;
+    case NodeType::Sea:
+      EXPECT_EQ(a.sea.level, b.sea.level);
+      EXPECT_EQ(a.sea.region.min, b.sea.region.min);
+      EXPECT_EQ(a.sea.region.max, b.sea.region.max);
+      EXPECT_EQ(a.sea.region.polygon, b.sea.region.polygon);
+      expect_same_vec(a.sea.velocity, b.sea.velocity, "sea.velocity");
+      break;
+    case NodeType::Domain:
+      expect_same_vec(a.domain.min, b.domain.min, "domain.min");
+      expect_same_vec(a.domain.max, b.domain.max, "domain.max");
+      EXPECT_EQ(a.domain.walls, b.domain.walls);
+      break;
+    case NodeType::Debris: {
+      const DebrisNode& c = a.debris;
+      const DebrisNode& d = b.debris;
+      EXPECT_EQ(c.shape, d.shape);
+      expect_same_vec(c.min, d.min, "debris.min");
+      expect_same_vec(c.max, d.max, "debris.max");
+      EXPECT_EQ(c.file, d.file);
+      EXPECT_EQ(c.density, d.density);
+      EXPECT_EQ(c.mass, d.mass);
+      expect_same_vec(c.velocity, d.velocity, "debris.velocity");
+      expect_same_vec(c.angular_velocity, d.angular_velocity, "debris.angular_velocity");
+      EXPECT_EQ(c.material, d.material);
+      break;
+    }
+    case NodeType::Gauge:
+      EXPECT_EQ(a.gauge.coordinates, b.gauge.coordinates);
+      EXPECT_EQ(a.gauge.gauge.name, b.gauge.gauge.name);
+      EXPECT_EQ(a.gauge.gauge.type, b.gauge.gauge.type);
+      expect_same_vec(a.gauge.gauge.position, b.gauge.gauge.position, "gauge.position");
+      EXPECT_EQ(a.gauge.gauge.axis, b.gauge.gauge.axis);
+      EXPECT_EQ(a.gauge.gauge.direction, b.gauge.gauge.direction);
+      break;
+    case NodeType::Clip:
+      EXPECT_EQ(a.clip.region.min, b.clip.region.min);
+      EXPECT_EQ(a.clip.region.max, b.clip.region.max);
+      EXPECT_EQ(a.clip.region.polygon, b.clip.region.polygon);
+      break;
     case NodeType::Group:
       break;
   }
@@ -89,6 +166,14 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.dx, b.dx);
   EXPECT_EQ(a.duration, b.duration);
   expect_same_vec(a.gravity, b.gravity, "gravity");
+  EXPECT_EQ(a.crs, b.crs);
+  EXPECT_EQ(a.origin, b.origin);
+  EXPECT_EQ(a.section.has_value(), b.section.has_value());
+  if (a.section && b.section) {
+    EXPECT_EQ(a.section->from, b.section->from);
+    EXPECT_EQ(a.section->to, b.section->to);
+  }
+  EXPECT_EQ(a.particle_limit, b.particle_limit);
   EXPECT_EQ(a.fluid.density, b.fluid.density);
   EXPECT_EQ(a.fluid.kinematic_viscosity, b.fluid.kinematic_viscosity);
   const SolverSettings& s = a.solver;
