@@ -28,7 +28,7 @@
 //     gauge_interval: 0             # s, >= 0 (0 = every step)
 //     gauges:                       # name (required, unique), type: front|water_level|pressure (required),
 //       - {name: toe, type: front, position: [0, 0], axis: x, direction: +1}   # position (required)
-//   scene:                          # required, non-empty, at least one water node
+//   scene:                          # required, non-empty, at least one water (or sea) node
 //     - type: box                   # group | box | polygon (2D only) | water
 //       name: tank                  # optional, unique among siblings, no '.', not a number
 //       transform: {translation: [0, 0], rotation: 0}   # p' = R p + t, R = Rz Ry Rx, degrees;
@@ -40,6 +40,9 @@
 //       children:                   # any node may have children; transforms compose (parent after child)
 //         - {type: water, name: column, min: [0, 0], max: [1, 0.5], velocity: [0, 0]}
 //         - {type: polygon, vertices: [[2, 0], [3, 0], [3, 0.3]]}   # >= 3 vertices enclosing an area
+//
+// City scenarios add `crs`, `origin: [e, n]`, `section: {from: [x, y], to: [x, y]}` (2D), `particle_limit`, and
+// the node types domain, terrain, buildings, mesh, sea, debris, gauge and clip (see FORMAT.md).
 //
 // Vectors have exactly `dimension` components (rotation lists always 3). Messages read
 // "FILE:LINE:COL: KEY.PATH: what is wrong; what is expected", or "--set PATH: ..." for overrides.

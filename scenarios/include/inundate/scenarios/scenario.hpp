@@ -109,8 +109,8 @@ struct MeshNode {
   bool repair = true;  // try to close small holes / stitch borders; a mesh still open is an error
 };
 
-// A horizontal region: an axis-aligned box [min, max] in (x, y) (2D: the section coordinate s only,
-// in min[0]/max[0]) or a polygon; neither = everywhere.
+// A horizontal region: an axis-aligned box [min, max] in local (x, y) of the 3D frame (also in 2D scenarios,
+// where the section cuts it) or a polygon; neither = everywhere.
 struct Region {
   std::optional<std::array<double, 2>> min, max;
   std::vector<std::array<double, 2>> polygon;
