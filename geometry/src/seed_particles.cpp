@@ -224,7 +224,7 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
           p.add(x, depth < dx ? sim::Kind::Wall : sim::Kind::Dummy, outward_normal(*deepest, x));
           continue;
         }
-        if (clearance < 0.5 * dx - 1e-9 * dx) continue;
+        if (clearance < 0.5 * dx - 1e-4 * dx) continue;  // tolerance: level sets store floats
         bool seeded = false;
         for (auto& w : scene.water) {
           const Vec3 l = w.frame.inverse(x);

@@ -45,10 +45,20 @@ void write_kind_preview(const sim::Particles& p, double dx, const std::filesyste
   }
   static constexpr std::array<std::array<unsigned char, 3>, 4> colours{
       {{30, 110, 220}, {170, 170, 170}, {90, 90, 90}, {220, 60, 40}}};
+  // 3D: solids shaded by the height of their top (dark low, light high), so buildings stand out.
+  double zlo = std::numeric_limits<double>::max(), zhi = -zlo;
+  if (p.dimension == 3)
+    for (std::size_t k = 0; k < kind.size(); ++k)
+      if (kind[k] == 1 || kind[k] == 2) { zlo = std::min(zlo, top[k]); zhi = std::max(zhi, top[k]); }
   std::vector<unsigned char> bands(static_cast<std::size_t>(w) * h * 3, 255);
   for (std::size_t k = 0; k < kind.size(); ++k) {
     if (kind[k] < 0) continue;
-    for (int b = 0; b < 3; ++b) bands[b * kind.size() + k] = colours[static_cast<std::size_t>(kind[k])][b];
+    double shade = 1.0;
+    if (p.dimension == 3 && (kind[k] == 1 || kind[k] == 2) && zhi > zlo) shade = 0.55 + 0.45 * (top[k] - zlo) / (zhi - zlo);
+    for (int b = 0; b < 3; ++b) {
+      const double c = colours[static_cast<std::size_t>(kind[k])][b] * (kind[k] == 1 || kind[k] == 2 ? shade / 0.75 : 1.0);
+      bands[b * kind.size() + k] = static_cast<unsigned char>(std::clamp(c, 0.0, 255.0));
+    }
   }
   GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");
   GDALDriver* png = GetGDALDriverManager()->GetDriverByName("PNG");

@@ -1,6 +1,7 @@
 #pragma once
 // preview.png: a picture of the particle kinds — the top view in 3D (the kind of the highest particle of
-// each column), the side view in 2D. Fluid blue, wall light grey, dummy dark grey, body red, empty white.
+// each column), the side view in 2D. Fluid blue, solids grey (3D: lighter the higher their top), body red,
+// empty white.
 #include <filesystem>
 
 #include "inundate/simulation/particles.hpp"

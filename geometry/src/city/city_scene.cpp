@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "../gis/city_data.hpp"
+#include "../gis/gis_internal.hpp"
 #include "level_set_solid.hpp"
 #include "terrain_solid.hpp"
 
@@ -224,7 +225,8 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
       for (const sc::Region* clip : placed.clips) read_area = intersect(read_area, region_rect(*clip));
       if (!overlaps(read_area, area)) continue;
       BuildingsResult result = read_buildings(node.buildings, file, need_frame(node), read_area, ground_at, warn);
-      std::size_t kept = 0;
+      std::size_t kept = 0, plinths = 0;
+      double largest_gap = 0.0;
       for (Building& b : result.buildings) {
         if (dim == 3) {
           transform_mesh(b.solid, placed.frame);
@@ -245,8 +247,29 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
         record.ground = b.ground;
         record.roof = b.roof;
         scene.info.buildings.push_back(std::move(record));
+        // A solid that floats above the ground (its own base above this terrain, e.g. an analytic slope
+        // under PLATEAU solids) gets a plinth: its footprint extruded from under the ground to its base, so no
+        // water passes under it.
+        if (node.buildings.height_rule == sc::HeightRule::Solid && !b.footprint.empty()) {
+          double lowest = std::numeric_limits<double>::max();
+          for (const auto& v : b.footprint.front()) {
+            const double g = ground_at(v[0], v[1]);
+            if (std::isfinite(g)) lowest = std::min(lowest, g);
+          }
+          if (lowest < b.ground - 0.25 * dx) {
+            TriangleMesh plinth;
+            gis::extrude_polygons({b.footprint}, lowest - thickness, b.ground + 0.5 * dx, plinth);
+            largest_gap = std::max(largest_gap, b.ground - lowest);
+            meshes.push_back(std::move(plinth));
+            ++plinths;
+          }
+        }
         meshes.push_back(std::move(b.solid));
         ++kept;
+      }
+      if (plinths > 0) {
+        warn("buildings " + label(node) + ": " + std::to_string(plinths) + " solid(s) stand above the terrain (by up "
+             "to " + std::to_string(largest_gap) + " m); their footprints were extended down into the ground");
       }
       if (kept == 0) {
         throw std::runtime_error("buildings " + label(node) + ": no building of " + file +
@@ -414,8 +437,12 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
         for (const SeaRegion& s : scene.seas) wet = wet || region_contains(*s.region, xy[0], xy[1]);
         if (wet && level > g) count += (std::min(level, scene.domain_hi[vertical]) - g) / dx;
       }
-    if (dim == 3)
+    if (dim == 3) {
       for (std::size_t m = has_terrain ? 1 : 0; m < meshes.size(); ++m) count += mesh_area(meshes[m]) * layers / (dx * dx);
+      // Side walls of the domain, from the ground (about the floor) to the top.
+      const double height = extent.z - (has_terrain ? std::max(0.0, ground_min - floor_z) : 0.0);
+      count += 2.0 * (extent.x + extent.y) * height * layers / (dx * dx);
+    }
     scene.info.estimated_particles = static_cast<std::size_t>(count);
   }
   scene.info.debris_bodies = scene.bodies.size();

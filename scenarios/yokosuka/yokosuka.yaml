@@ -1,0 +1,44 @@
+# Kannonzaki, Yokosuka (Kanagawa): the 13 PLATEAU buildings of tile 52397519 (Yokosuka Museum of Art and its
+# neighbours) on an analytic coastal slope, the sea to the east. See README.md here for what is real and what
+# is assumed. Build: `inundate build scenarios/yokosuka/yokosuka.yaml`; finer: `--set dx=1`.
+name: yokosuka
+dimension: 3
+dx: 2.0
+duration: 5.0
+crs: EPSG:6677                # JGD2011 / Japan Plane Rectangular CS IX (Kanagawa)
+origin: [-8600, -82100]       # easting, northing of the local origin (m)
+solver:
+  h_over_dx: 1.3
+  dt_max: 0.1               # the CFL limit decides (the default 0.01 s is for laboratory scales)
+outputs:
+  snapshot_interval: 1.0
+  checkpoint_interval: 100
+scene:
+  - type: domain
+    name: site
+    min: [-170, -200, -10]
+    max: [430, 200, 26]
+    walls: [xmin, xmax, ymin, ymax, zmin]
+  # PLATEAU's terrain tile in data/ covers another part of Yokosuka, so the ground is an analytic slope:
+  # 3.5 m at the local origin, falling 1:50 towards the sea in the east: the shore (z = 0) at x = 175, just
+  # east of the museum's easternmost building, and 5 m of water at the domain's east end.
+  - type: terrain
+    name: coast
+    source: slope
+    elevation: 3.5
+    at: [0, 0]
+    gradient: [-0.02, 0]
+  - type: buildings
+    name: plateau
+    file: data/52397519_bldg_6697_op.gml
+    layer: Building
+    height: {rule: solid}     # lod1Solid as they are (lod1Solid of the parts for the one made of BuildingParts)
+    id_attribute: gml_id
+  - type: sea
+    name: bay
+    level: 0.0
+    region: {min: [175, -200], max: [430, 200]}
+  - type: gauge
+    name: museum_front
+    kind: water_level
+    position: [170, 0, 0]
