@@ -25,6 +25,17 @@ if(VALIDATION_SOURCES)
   gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
 endif()
 
+# City data through `inundate build`'s pipeline (seconds each): geometry checks and bad input.
+file(GLOB CITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/city/*.cpp)
+if(CITY_SOURCES)
+  add_executable(city_tests ${CITY_SOURCES})
+  target_link_libraries(city_tests PRIVATE inundate_tools GTest::gtest_main ${HDF5_C_LIBRARIES})
+  target_include_directories(city_tests PRIVATE ${HDF5_C_INCLUDE_DIRS})
+  target_compile_definitions(city_tests PRIVATE INUNDATE_TEST_DATA="${INUNDATE_TEST_DATA}"
+    INUNDATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(city_tests PROPERTIES LABELS city TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+endif()
+
 # The command end to end.
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(t ${CLI_TESTS})
