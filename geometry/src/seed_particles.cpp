@@ -260,13 +260,13 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
     if (body_count[b] == 0)
       throw std::runtime_error(city.bodies[b]->name + " holds no particle at spacing " + std::to_string(dx) + " m");
 
-  // Wall particles per building: the nearest building footprint of each wall particle above the ground.
+  // Wall particles per building: those above its ground, inside its footprint or within Δx/2 of it.
   if (!out.buildings.empty() && dim == 3) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.kind[i] != sim::Kind::Wall) continue;
       const Vec3& x = p.position[i];
       for (BuildingRecord& b : out.buildings) {
-        if (x.z < b.ground - dx || x.z > b.roof + dx || b.footprint.empty()) continue;
+        if (x.z < b.ground || x.z > b.roof + dx || b.footprint.empty()) continue;
         const auto& ring = b.footprint.front();
         double best = std::numeric_limits<double>::max();
         bool in = false;
@@ -280,7 +280,7 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
               x.x < (ring[r][0] - ring[q][0]) * (x.y - ring[q][1]) / (ring[r][1] - ring[q][1]) + ring[q][0])
             in = !in;
         }
-        if (in || best < dx) { ++b.wall_particles; break; }
+        if (in || best < 0.5 * dx) { ++b.wall_particles; break; }
       }
     }
   }

@@ -210,9 +210,18 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
     const double bottom_z = std::min(ground_min - depth, floor_z - thickness - dx);
     meshes.push_back(terrain_solid(terrain, bottom_z));
   }
+  // The ground under a point. In a 2D section only a strip along the line is read: points off the line
+  // (the corners of a building the section cuts) take the ground at their projection onto the line.
   auto ground_at = [&](double x, double y) {
-    if (has_terrain) return terrain.sample(x, y);
-    return scene.has_domain ? floor_z : kNaN;
+    if (!has_terrain) return scene.has_domain ? floor_z : kNaN;
+    if (scene.section) {
+      const auto& sec = *scene.section;
+      const double ex = sec.to[0] - sec.from[0], ey = sec.to[1] - sec.from[1], length = std::hypot(ex, ey);
+      const double s = ((x - sec.from[0]) * ex + (y - sec.from[1]) * ey) / length;
+      const auto xy = horizontal_of(scene, {s, 0, 0});
+      return terrain.sample(xy[0], xy[1]);
+    }
+    return terrain.sample(x, y);
   };
 
   for (const PlacedNode& placed : nodes) {
@@ -250,6 +259,13 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
         // A solid that floats above the ground (its own base above this terrain, e.g. an analytic slope
         // under PLATEAU solids) gets a plinth: its footprint extruded from under the ground to its base, so no
         // water passes under it.
+        // Each solid is voxelised on its own and the level sets are united by min(φ): exact outside, but inside
+        // only where one solid's surface is the union's. A building's floor on the ground would otherwise
+        // read as a surface from inside, so floors are sunk a layer thickness into the ground.
+        if (node.buildings.height_rule != sc::HeightRule::Solid) {
+          for (auto& v : b.solid.vertices)
+            if (std::abs(v[2] - b.ground) < 1e-9 * std::max(1.0, std::abs(b.ground))) v[2] = b.ground - thickness - dx;
+        }
         if (node.buildings.height_rule == sc::HeightRule::Solid && !b.footprint.empty()) {
           double lowest = std::numeric_limits<double>::max();
           for (const auto& v : b.footprint.front()) {
@@ -258,7 +274,9 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
           }
           if (lowest < b.ground - 0.25 * dx) {
             TriangleMesh plinth;
-            gis::extrude_polygons({b.footprint}, lowest - thickness, b.ground + 0.5 * dx, plinth);
+            // Up to a layer thickness into the solid, so that its floor, too, is inside the union.
+            const double top = std::min(b.roof, b.ground + thickness + dx);
+            gis::extrude_polygons({b.footprint}, lowest - thickness - dx, top, plinth);
             largest_gap = std::max(largest_gap, b.ground - lowest);
             meshes.push_back(std::move(plinth));
             ++plinths;
