@@ -165,16 +165,8 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
       if (x[d] < city.domain_lo[d] || x[d] > city.domain_hi[d]) return false;
     return true;
   };
-  auto outward_normal = [&](const Solid& solid, const Vec3& x) {  // −∇(wet depth), central differences
-    Vec3 n{};
-    const double e = 0.25 * dx;
-    for (int d = 0; d < dim; ++d) {
-      Vec3 a = x, b = x;
-      a[d] += e; b[d] -= e;
-      n[d] = -(solid.wet_depth(solid.frame.inverse(a)) - solid.wet_depth(solid.frame.inverse(b))) / (2 * e);
-    }
-    const double nn = sim::norm(n);
-    return nn > 0 ? n / nn : n;
+  auto outward_normal = [&](const Solid& solid, const Vec3& x) {
+    return solid.frame.rotate(solid.outward_normal(solid.frame.inverse(x), 0.25 * dx, dim));
   };
 
   // Lattice index range covering the bounds.
@@ -221,7 +213,8 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
         }
         if (in_solid) {
           if (depth > thickness) continue;  // deep inside: outside every kernel support
-          p.add(x, depth < dx ? sim::Kind::Wall : sim::Kind::Dummy, outward_normal(*deepest, x));
+          // (the tolerance: level-set depths are floats; analytic ones are never near Δx on the lattice)
+          p.add(x, depth < dx * (1 - 1e-4) ? sim::Kind::Wall : sim::Kind::Dummy, outward_normal(*deepest, x));
           continue;
         }
         if (clearance < 0.5 * dx - 1e-4 * dx) continue;  // tolerance: level sets store floats

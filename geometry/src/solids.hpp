@@ -87,6 +87,18 @@ struct Solid {
   virtual double wet_depth(const Vec3& local) const = 0;
   virtual double clearance(const Vec3& local) const = 0;  // distance from a point outside to the solid
   virtual void bounds(Vec3& lo, Vec3& hi) const = 0;
+  // Outward unit normal at a point inside (own frame): −∇(wet depth) by central differences of step e.
+  virtual Vec3 outward_normal(const Vec3& x, double e, int dim) const {
+    Vec3 n{};
+    for (int d = 0; d < dim; ++d) {
+      Vec3 a = x, b = x;
+      a[d] += e;
+      b[d] -= e;
+      n[d] = -(wet_depth(a) - wet_depth(b)) / (2 * e);
+    }
+    const double nn = sim::norm(n);
+    return nn > 0 ? n / nn : n;
+  }
   Affine frame;
   std::string name;
   std::int32_t body = -1;  // >= 0: a debris body; all its interior becomes body particles

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include "../gis/city_data.hpp"
-#include "../gis/gis_internal.hpp"
 #include "level_set_solid.hpp"
 #include "terrain_solid.hpp"
 
@@ -80,6 +80,40 @@ double mesh_area(const TriangleMesh& mesh) {
     area += 0.5 * sim::norm(sim::cross(u, w));
   }
   return area;
+}
+
+// The closed shells of a mesh (connected through shared vertices), each a mesh of its own: a building made of
+// parts is voxelised part by part, so that the faces where its parts touch stay inside the union.
+std::vector<TriangleMesh> shells_of(const TriangleMesh& mesh) {
+  std::vector<std::uint32_t> parent(mesh.vertices.size());
+  for (std::uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
+  auto root = [&parent](std::uint32_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const auto& t : mesh.triangles) {
+    parent[root(t[1])] = root(t[0]);
+    parent[root(t[2])] = root(t[0]);
+  }
+  std::map<std::uint32_t, std::size_t> shell_of_root;
+  std::vector<TriangleMesh> shells;
+  std::vector<std::int64_t> local(mesh.vertices.size(), -1);
+  for (const auto& t : mesh.triangles) {
+    const std::uint32_t r = root(t[0]);
+    auto [it, added] = shell_of_root.emplace(r, shells.size());
+    if (added) shells.emplace_back();
+    TriangleMesh& shell = shells[it->second];
+    std::array<std::uint32_t, 3> tri{};
+    for (int k = 0; k < 3; ++k) {
+      if (local[t[k]] < 0) {
+        local[t[k]] = static_cast<std::int64_t>(shell.vertices.size());
+        shell.vertices.push_back(mesh.vertices[t[k]]);
+      }
+      tri[k] = static_cast<std::uint32_t>(local[t[k]]);
+    }
+    shell.triangles.push_back(tri);
+  }
+  return shells;
 }
 
 void transform_mesh(TriangleMesh& mesh, const Affine& frame) {
@@ -260,34 +294,33 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
         // under PLATEAU solids) gets a plinth: its footprint extruded from under the ground to its base, so no
         // water passes under it.
         // Each solid is voxelised on its own and the level sets are united by min(φ): exact outside, but inside
-        // only where one solid's surface is the union's. A building's floor on the ground would otherwise
-        // read as a surface from inside, so floors are sunk a layer thickness into the ground.
-        if (node.buildings.height_rule != sc::HeightRule::Solid) {
-          for (auto& v : b.solid.vertices)
-            if (std::abs(v[2] - b.ground) < 1e-9 * std::max(1.0, std::abs(b.ground))) v[2] = b.ground - thickness - dx;
-        }
-        if (node.buildings.height_rule == sc::HeightRule::Solid && !b.footprint.empty()) {
-          double lowest = std::numeric_limits<double>::max();
-          for (const auto& v : b.footprint.front()) {
-            const double g = ground_at(v[0], v[1]);
-            if (std::isfinite(g)) lowest = std::min(lowest, g);
-          }
+        // only where the part's own surface is the union's. A floor on the ground would read as a surface from
+        // inside, so every building's lowest vertices are sunk a layer thickness below the lowest ground under
+        // it. That also stands a solid whose base floats above this terrain (PLATEAU solids on an analytic
+        // slope) on the ground, so no water passes under it.
+        {
+          double lowest = b.ground;
+          for (const auto& ring : b.footprint)
+            for (const auto& v : ring) {
+              const double g = ground_at(v[0], v[1]);
+              if (std::isfinite(g)) lowest = std::min(lowest, g);
+            }
+          double base = std::numeric_limits<double>::max();
+          for (const auto& v : b.solid.vertices) base = std::min(base, v[2]);
           if (lowest < b.ground - 0.25 * dx) {
-            TriangleMesh plinth;
-            // Up to a layer thickness into the solid, so that its floor, too, is inside the union.
-            const double top = std::min(b.roof, b.ground + thickness + dx);
-            gis::extrude_polygons({b.footprint}, lowest - thickness - dx, top, plinth);
             largest_gap = std::max(largest_gap, b.ground - lowest);
-            meshes.push_back(std::move(plinth));
             ++plinths;
           }
+          const double tolerance = 1e-6 * std::max(1.0, std::abs(base));
+          for (auto& v : b.solid.vertices)
+            if (v[2] < base + tolerance) v[2] = lowest - thickness - dx;
         }
-        meshes.push_back(std::move(b.solid));
+        for (TriangleMesh& shell : shells_of(b.solid)) meshes.push_back(std::move(shell));
         ++kept;
       }
       if (plinths > 0) {
         warn("buildings " + label(node) + ": " + std::to_string(plinths) + " solid(s) stand above the terrain (by up "
-             "to " + std::to_string(largest_gap) + " m); their footprints were extended down into the ground");
+             "to " + std::to_string(largest_gap) + " m); their walls were extended down into the ground");
       }
       if (kept == 0) {
         throw std::runtime_error("buildings " + label(node) + ": no building of " + file +
@@ -319,6 +352,9 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
     }
     auto solid = std::make_unique<LevelSetSolid>(std::move(set), dim, scene.section, lo, hi);
     solid->name = "city solids (terrain, buildings, meshes)";
+    solid->surface_tolerance = 1e-4 * dx;
+    solid->lattice_dx = dx;
+    solid->search_radius = thickness;
     scene.solids.push_back(std::move(solid));
   }
 
@@ -370,6 +406,7 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
         }
         auto solid = std::make_unique<LevelSetSolid>(std::move(set), dim, std::nullopt, lo, hi);
         solid->name = "debris " + label(node);
+        solid->surface_tolerance = 1e-4 * dx;
         solid->body = id;
         scene.bodies.push_back(std::move(solid));
       }

@@ -12,6 +12,8 @@ namespace inundate::geometry {
 struct LevelSet::Impl {
   openvdb::FloatGrid::Ptr grid;
   std::unique_ptr<openvdb::FloatGrid::ConstAccessor> accessor;
+  std::vector<openvdb::FloatGrid::Ptr> parts;  // each mesh's own level set (kept when there are several)
+  std::vector<openvdb::FloatGrid::ConstAccessor> part_accessors;
   double band = 0.0;  // distance returned beyond the band (outside: +, inside: −)
 };
 
@@ -51,6 +53,7 @@ LevelSet::LevelSet(const std::vector<const TriangleMesh*>& meshes, double dx, in
   for (const TriangleMesh* mesh : meshes) {
     if (mesh == nullptr || mesh->triangles.empty()) continue;
     openvdb::FloatGrid::Ptr grid = mesh_level_set(*mesh, *xform, inside, outside);
+    if (meshes.size() > 1) impl_->parts.push_back(grid->deepCopy());
     if (!united) {
       united = grid;
     } else {
@@ -61,10 +64,25 @@ LevelSet::LevelSet(const std::vector<const TriangleMesh*>& meshes, double dx, in
     united = openvdb::FloatGrid::create(background);
     united->setTransform(xform);
   }
+  // min(φ) is the union's exact distance outside and wherever a part's own face is the union's surface; inside
+  // two parts it may read a face hidden in the other (a building's walls below the ground, the shared wall of
+  // touching buildings). LevelSetSolid corrects those points from the exterior distances. Re-distancing the
+  // whole grid by fast sweeping (openvdb::tools::sdfToSdf) instead rounds exact depths and normals elsewhere
+  // (measured on the box-building test: 436 of its wall normals off, sea volume −0.5%).
   united->setGridClass(openvdb::GRID_LEVEL_SET);
   impl_->band = background;
   impl_->grid = united;
   impl_->accessor = std::make_unique<openvdb::FloatGrid::ConstAccessor>(united->getConstAccessor());
+  for (const auto& part : impl_->parts) impl_->part_accessors.push_back(part->getConstAccessor());
+}
+
+int LevelSet::parts_below(const sim::Vec3& x, double below, int enough) const {
+  int count = 0;
+  for (std::size_t k = 0; k < impl_->parts.size() && count < enough; ++k) {
+    const openvdb::Vec3d index = impl_->parts[k]->transform().worldToIndex(openvdb::Vec3d(x.x, x.y, x.z));
+    if (openvdb::tools::BoxSampler::sample(impl_->part_accessors[k], index) < below) ++count;
+  }
+  return count;
 }
 
 LevelSet::~LevelSet() = default;

@@ -19,8 +19,10 @@ class LevelSet {
   LevelSet(LevelSet&&) noexcept;
   LevelSet& operator=(LevelSet&&) noexcept;
 
-  // Trilinear sample. Not thread-safe (one cached accessor): use one LevelSet per thread.
+  // Trilinear sample of the union (min over the parts). Not thread-safe (cached accessors).
   double distance(const sim::Vec3& x) const;
+  // How many parts have φ(x) < `below` (stops counting at `enough`).
+  int parts_below(const sim::Vec3& x, double below, int enough) const;
   bool empty() const;
   // Bounds of the voxels inside the solids (world units); false when there are none.
   bool interior_bounds(sim::Vec3& lo, sim::Vec3& hi) const;

@@ -1,6 +1,8 @@
 #pragma once
 // A level set as a solid of the seeder. In a 2D scenario the level set lives in the local 3D frame and is
 // sampled in the vertical section: the 2D point (s, z) is the 3D point from + s·direction at height z.
+#include <cmath>
+#include <limits>
 #include <optional>
 
 #include "../solids.hpp"
@@ -22,8 +24,59 @@ struct LevelSetSolid final : Solid {
     return {section_->from[0] + x.x * direction_[0], section_->from[1] + x.x * direction_[1], x.y};
   }
   double distance(const Vec3& x) const { return set_.distance(to_3d(x)); }
-  bool contains(const Vec3& x) const override { return distance(x) < 0.0; }
-  double wet_depth(const Vec3& x) const override { return -distance(x); }
+
+  // Near two or more parts, min(φ) may read a face hidden inside the union (module note in level_set.cpp).
+  // There the depth is taken from the exterior, where φ is exact: for any lattice point y outside, the
+  // segment from x to y leaves the union at least φ(y) before y, so depth(x) ≤ |x − y| − φ(y), with
+  // equality for y on x's normal; the smallest bound over the lattice points within the layer thickness is
+  // the depth, and the normal points at that y.
+  struct Junction {
+    double depth;
+    Vec3 normal;
+  };
+  std::optional<Junction> junction(const Vec3& x) const {
+    // Junctions: x is near (within one spacing of) the surfaces of two parts, e.g. inside a building whose wall
+    // touches the next building or stands in the ground.
+    if (lattice_dx <= 0 || set_.parts_below(to_3d(x), lattice_dx, 2) < 2) return std::nullopt;
+    const int reach = static_cast<int>(std::ceil(search_radius / lattice_dx)) + 1;
+    double best = std::numeric_limits<double>::max();
+    Vec3 best_y = x;
+    double best_phi = 0;
+    for (int k = dimension_ == 3 ? -reach : 0; k <= (dimension_ == 3 ? reach : 0); ++k)
+      for (int j = -reach; j <= reach; ++j)
+        for (int i = -reach; i <= reach; ++i) {
+          const Vec3 offset{i * lattice_dx, j * lattice_dx, k * lattice_dx};
+          const double length = sim::norm(offset);
+          if (length > search_radius + lattice_dx || length - 0.0 >= best + search_radius) continue;
+          const Vec3 y = x + offset;
+          const double phi = distance(y);
+          if (phi < -surface_tolerance) continue;
+          const double bound = length - std::max(phi, 0.0);
+          if (bound < best) { best = bound; best_y = y; best_phi = std::max(phi, 0.0); }
+        }
+    if (best == std::numeric_limits<double>::max()) return Junction{search_radius + lattice_dx, {}};
+    // The normal points at that y: exact for faces along the lattice axes, within the lattice's angular
+    // resolution (about Δx / thickness) otherwise. (∇φ at y is no better: at the foot of a wall, y is as near
+    // the ground as the wall.)
+    (void)best_phi;
+    Vec3 n = best_y - x;
+    const double nn = sim::norm(n);
+    return Junction{best, nn > 0 ? n / nn : n};
+  }
+  // Level sets store floats: a lattice point within `surface_tolerance` of the surface is on it, and counts
+  // as outside (as it does for the analytic solids), whatever the sign of its rounding.
+  bool contains(const Vec3& x) const override { return distance(x) < -surface_tolerance; }
+  double wet_depth(const Vec3& x) const override {
+    if (const auto j = junction(x)) return j->depth;
+    return -distance(x);
+  }
+  Vec3 outward_normal(const Vec3& x, double e, int dim) const override {
+    if (const auto j = junction(x)) return j->normal;
+    return Solid::outward_normal(x, e, dim);
+  }
+  double surface_tolerance = 0.0;
+  double lattice_dx = 0.0;      // > 0: correct depths inside two parts (junction())
+  double search_radius = 0.0;   // the deepest depth that matters (the solid layer thickness)
   double clearance(const Vec3& x) const override { return distance(x); }
   void bounds(Vec3& a, Vec3& b) const override { a = lo_; b = hi_; }
 
