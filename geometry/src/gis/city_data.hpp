@@ -98,6 +98,7 @@ struct BuildingsResult {
 // repaired (orientation, duplicate vertices, self-intersections, holes), extruded from the lowest ground
 // under the footprint (`ground(x, y)`, NaN where unknown → error naming the feature) to the roof by the
 // node's height rule; `solid` rule: PolyhedralSurfaces/TINs/solids triangulated and used as they are.
+// Footprints were read but none overlaps `area`: CityDataError naming both extents (a wrong CRS or origin).
 BuildingsResult read_buildings(const scenarios::BuildingsNode& node, const std::string& file,
                                const LocalFrame& frame, const Rect& area,
                                const std::function<double(double, double)>& ground, const Warn& warn);

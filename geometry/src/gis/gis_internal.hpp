@@ -22,6 +22,11 @@ using Polygon2 = std::vector<Ring>;
 // GDALAllRegister(), once per process, thread-safely.
 void ensure_gdal_registered();
 
+// The message for a GDALDataset::Open of `file` that failed: "FILE: no such file" when `file` is a plain path
+// that does not exist, else "FILE: cannot open as KIND (GDAL: last error message)". Call CPLErrorReset() before
+// the Open so that the last error is the Open's.
+std::string open_error(const std::string& file, const std::string& kind);
+
 // Parses a CRS given as "EPSG:n", WKT, PROJ string, ... into `srs` with the traditional GIS axis order.
 // Throws CityDataError naming `what` and the CRS text.
 void parse_crs(const std::string& crs, OGRSpatialReference& srs, const std::string& what);

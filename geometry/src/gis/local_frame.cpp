@@ -3,6 +3,7 @@
 #include <ogr_spatialref.h>
 
 #include <cmath>
+#include <filesystem>
 #include <mutex>
 #include <tuple>
 
@@ -14,6 +15,19 @@ namespace gis {
 void ensure_gdal_registered() {
   static std::once_flag once;
   std::call_once(once, [] { GDALAllRegister(); });
+}
+
+std::string open_error(const std::string& file, const std::string& kind) {
+  std::string why = CPLGetLastErrorMsg();
+  // GDAL also opens virtual paths (/vsizip/...) and connection strings (PG:..., WFS:...): no file to look for.
+  const std::size_t colon = file.find(':');
+  const bool plain = file.rfind("/vsi", 0) != 0 && (colon == std::string::npos || colon < 2 ||
+                                                     file.find('/') < colon);
+  std::error_code ec;
+  if (plain && !std::filesystem::exists(file, ec)) return file + ": no such file";
+  while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+  return file + ": cannot open as " + kind + " (not a format GDAL reads, or a damaged file" +
+         (why.empty() ? "" : "; GDAL: " + why) + ")";
 }
 
 void parse_crs(const std::string& crs, OGRSpatialReference& srs, const std::string& what) {
@@ -51,10 +65,15 @@ ToLocal::ToLocal(const OGRSpatialReference& source, const LocalFrame& frame, con
     : impl_(std::make_unique<Impl>()) {
   OGRSpatialReference target;
   parse_crs(frame.wkt(), target, what);
+  CPLErrorReset();
+  CPLPushErrorHandler(CPLQuietErrorHandler);  // PROJ's reason goes into the exception instead
   impl_->ct.reset(OGRCreateCoordinateTransformation(&source, &target));
-  if (!impl_->ct)
+  CPLPopErrorHandler();
+  if (!impl_->ct) {
+    const std::string why = CPLGetLastErrorMsg();
     throw CityDataError(what + ": no transformation from " + crs_text(source) + " to the scenario CRS " +
-                        crs_text(target));
+                        crs_text(target) + (why.empty() ? "" : " (" + why + ")"));
+  }
   impl_->ox = frame.origin()[0];
   impl_->oy = frame.origin()[1];
   impl_->what = what;

@@ -129,6 +129,16 @@ bool overlaps(const Rect& a, const Rect& b) {
   return a.xmin <= b.xmax && b.xmin <= a.xmax && a.ymin <= b.ymax && b.ymin <= a.ymax;
 }
 
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+std::string rect_text(const Rect& r) {
+  return "[" + fmt(r.xmin) + ", " + fmt(r.ymin) + "] – [" + fmt(r.xmax) + ", " + fmt(r.ymax) + "]";
+}
+
 
 }  // namespace
 
@@ -136,9 +146,10 @@ BuildingsResult read_buildings(const scenarios::BuildingsNode& node, const std::
                                const LocalFrame& frame, const Rect& area,
                                const std::function<double(double, double)>& ground, const Warn& warn) {
   gis::ensure_gdal_registered();
+  CPLErrorReset();
   std::unique_ptr<GDALDataset, DatasetCloser> ds(
       GDALDataset::Open(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
-  if (!ds) throw CityDataError(file + ": cannot open as an OGR vector source (missing file or unknown format)");
+  if (!ds) throw CityDataError(gis::open_error(file, "an OGR vector source"));
   std::vector<std::string> layers;
   for (int k = 0; k < ds->GetLayerCount(); ++k) layers.push_back(ds->GetLayer(k)->GetName());
   OGRLayer* layer = node.layer.empty() ? (ds->GetLayerCount() > 0 ? ds->GetLayer(0) : nullptr)
@@ -178,6 +189,8 @@ BuildingsResult read_buildings(const scenarios::BuildingsNode& node, const std::
   const int gml_id_field = defn->GetFieldIndex("gml_id");
 
   BuildingsResult result;
+  int inside = 0, outside = 0;  // features whose footprint overlaps `area`, and those that do not
+  Rect extent{1e300, 1e300, -1e300, -1e300};  // of every footprint read, local frame
   layer->ResetReading();
   for (std::unique_ptr<OGRFeature, FeatureDeleter> f(layer->GetNextFeature()); f; f.reset(layer->GetNextFeature())) {
     ++result.read;
@@ -336,6 +349,9 @@ BuildingsResult read_buildings(const scenarios::BuildingsNode& node, const std::
 
     // Filters on the footprint: the area, the node's bbox, min_area.
     const Rect box = bbox_of(footprint);
+    extent = {std::min(extent.xmin, box.xmin), std::min(extent.ymin, box.ymin), std::max(extent.xmax, box.xmax),
+              std::max(extent.ymax, box.ymax)};
+    ++(overlaps(box, area) ? inside : outside);
     double farea = 0;
     for (const auto& p : footprint) farea += gis::polygon_area(p);
     const auto& fb = node.filter.bbox;
@@ -347,18 +363,22 @@ BuildingsResult read_buildings(const scenarios::BuildingsNode& node, const std::
 
     if (!solid_rule) {
       const auto value = numeric(*f, height_field);
+      const char* expected = node.height_rule == scenarios::HeightRule::Storeys     ? "a storey count > 0"
+                             : node.height_rule == scenarios::HeightRule::RoofElevation ? "a roof elevation (m)"
+                                                                                       : "a height (m) > 0";
       auto bad = [&](const std::string& why) {
         if (node.bad_height == scenarios::BadHeight::Error) throw CityDataError(what + ": " + why);
         skip(why);
       };
       if (!value || !std::isfinite(*value)) {
         bad("attribute '" + node.height_attribute + "' is missing or not a number ('" +
-            (f->IsFieldSetAndNotNull(height_field) ? std::string(f->GetFieldAsString(height_field)) : "") + "')");
+            (f->IsFieldSetAndNotNull(height_field) ? std::string(f->GetFieldAsString(height_field)) : "") +
+            "'); expected " + expected);
         continue;
       }
       if (node.height_rule != scenarios::HeightRule::RoofElevation && *value <= 0) {
         bad("height attribute '" + node.height_attribute + "' = " + f->GetFieldAsString(height_field) +
-            " is not positive");
+            " is not positive; expected " + expected);
         continue;
       }
       // Ground: the lowest terrain under the footprint's vertices and its cap triangles' centroids.
@@ -409,6 +429,13 @@ BuildingsResult read_buildings(const scenarios::BuildingsNode& node, const std::
       warn(what + ": footprint repaired (self-intersections, repeated or collinear vertices)");
     }
     result.buildings.push_back(std::move(b));
+  }
+  if (inside == 0 && outside > 0) {
+    // Nothing to build from: almost always a wrong CRS, origin or domain rather than data really elsewhere.
+    throw CityDataError(where + ": no footprint lies in the area read, local " + rect_text(area) +
+                        " (the domain plus a margin, within any clip region); the " + std::to_string(outside) +
+                        " footprint(s) read span local " + rect_text(extent) +
+                        "; check source_crs, the scenario's crs and origin, and the domain");
   }
   return result;
 }

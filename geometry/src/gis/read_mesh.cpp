@@ -39,7 +39,8 @@ TriangleMesh read_mesh(const std::string& file, double scale, bool repair, const
   if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".off")
     throw CityDataError(file + ": unknown mesh format '" + ext + "'; supported: .obj, .ply, .stl, .off");
   if (!(scale > 0)) throw CityDataError(file + ": mesh scale must be positive");
-  if (!std::ifstream(file)) throw CityDataError(file + ": cannot open the mesh file");
+  if (std::error_code ec; !std::filesystem::exists(file, ec)) throw CityDataError(file + ": no such file");
+  if (!std::ifstream(file)) throw CityDataError(file + ": cannot open the mesh file (not readable)");
   std::vector<K::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
   if (!CGAL::IO::read_polygon_soup(file, points, polygons) || polygons.empty())

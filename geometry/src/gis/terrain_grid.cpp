@@ -90,8 +90,9 @@ HeightGrid terrain_grid(const scenarios::TerrainNode& node, const std::string& f
   if (node.source != scenarios::TerrainSource::Raster) return analytic_grid(node, area, cell);
 
   gis::ensure_gdal_registered();
+  CPLErrorReset();
   DatasetPtr src(GDALDataset::Open(file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
-  if (!src) throw CityDataError(file + ": cannot open as a GDAL raster (missing file or not a raster)");
+  if (!src) throw CityDataError(gis::open_error(file, "a GDAL raster"));
   if (node.band < 1 || node.band > src->GetRasterCount())
     throw CityDataError(file + ": band " + std::to_string(node.band) + " does not exist (the raster has " +
                         std::to_string(src->GetRasterCount()) + ")");

@@ -78,9 +78,22 @@ TEST(ReadBuildings, BoxFootprintExtrudesToAreaTimesHeight) {
   EXPECT_NEAR(b.footprint[0][0][0], 10.0, 1e-6);  // local x = easting − origin
   EXPECT_EQ(r.repaired, 0);
 
-  // The same footprint outside the area is filtered; a storeys rule multiplies.
-  const auto out = read_buildings(attribute_node(), f, utm(), Rect{100, 100, 200, 200}, flat_ground(0), {});
-  EXPECT_EQ(out.buildings.size(), 0u);
+  // The same footprint outside the area: an error naming both extents; a storeys rule multiplies.
+  try {
+    read_buildings(attribute_node(), f, utm(), Rect{100, 100, 200, 200}, flat_ground(0), {});
+    FAIL() << "a layer entirely outside the area was accepted";
+  } catch (const CityDataError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("no footprint lies in the area read, local [100, 100] – [200, 200]"), std::string::npos) << w;
+    EXPECT_NE(w.find("span local [10, 20] – [30, 30]"), std::string::npos) << w;
+  }
+  // One footprint inside is enough: the others are filtered.
+  const auto two = city_test::write(
+      dir / "two.geojson", geojson({{R"({"name":"in","height":3})", ring},
+                                    {R"({"name":"out","height":3})",
+                                     "[[[501000,2000000],[501010,2000000],[501010,2000010],[501000,2000000]]]"}}));
+  const auto out = read_buildings(attribute_node(), two, utm(), Rect{0, 0, 100, 100}, flat_ground(0), {});
+  EXPECT_EQ(out.buildings.size(), 1u);
   EXPECT_EQ(out.filtered, 1);
   auto storeys = attribute_node();
   storeys.height_rule = scenarios::HeightRule::Storeys;
