@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -29,6 +30,12 @@ struct Scene {
   std::vector<PlacedNode> city;  // terrain, buildings, mesh, sea, domain, debris, gauge nodes
   std::vector<const sc::Region*> clips;  // of the node being collected and its ancestors
 };
+
+std::string format_metres(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g m", v);
+  return text;
+}
 
 std::string node_label(const sc::SceneNode& n) {
   return (n.name.empty() ? std::string("(unnamed)") : "'" + n.name + "'") + " (line " +
@@ -247,8 +254,10 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
                                std::to_string(dx) + " m)");
   for (const auto& sea : city.seas)
     if (sea.count == 0)
-      throw std::runtime_error("sea node " + sea.name + " holds no fluid particle: nowhere inside the domain and its "
-                               "region is the ground below the level " + std::to_string(sea.level) + " m");
+      throw std::runtime_error("sea node " + sea.name + " holds no fluid particle: inside the domain and its region, "
+                               "the water below the level " + format_metres(sea.level) + " is nowhere deeper than about "
+                               "dx = " + format_metres(dx) + " (fluid particles keep dx/2 from the ground); lower the "
+                               "ground, raise the level, widen the region, or refine dx");
   for (std::size_t b = 0; b < city.bodies.size(); ++b)
     if (body_count[b] == 0)
       throw std::runtime_error(city.bodies[b]->name + " holds no particle at spacing " + std::to_string(dx) + " m");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -14,6 +15,12 @@ namespace inundate::geometry {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string metres(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g m", v);
+  return text;
+}
 
 std::string label(const sc::SceneNode& node) {
   return (node.name.empty() ? std::string("(unnamed)") : "'" + node.name + "'") + " (line " +
@@ -177,7 +184,11 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
 
   std::optional<LocalFrame> frame;
   if (!scenario.crs.empty()) {
-    frame.emplace(scenario.crs, scenario.origin);
+    try {
+      frame.emplace(scenario.crs, scenario.origin);
+    } catch (const CityDataError& e) {
+      throw CityDataError(scenario.source_file + ": crs: " + e.what());
+    }
     scene.info.crs_wkt = frame->wkt();
     scene.info.origin = scenario.origin;
   }
@@ -320,13 +331,13 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
       }
       if (plinths > 0) {
         warn("buildings " + label(node) + ": " + std::to_string(plinths) + " solid(s) stand above the terrain (by up "
-             "to " + std::to_string(largest_gap) + " m); their walls were extended down into the ground");
+             "to " + metres(largest_gap) + "); their walls were extended down into the ground");
       }
       if (kept == 0) {
-        throw std::runtime_error("buildings " + label(node) + ": no building of " + file +
-                                 " lies inside the domain (" + std::to_string(result.read) + " read, " +
-                                 std::to_string(result.filtered) + " filtered out, " + std::to_string(result.skipped) +
-                                 " skipped)");
+        throw std::runtime_error("buildings " + label(node) + ": no usable building in " + file + " (" +
+                                 std::to_string(result.read) + " read, " + std::to_string(result.filtered) +
+                                 " outside the domain or filtered out, " + std::to_string(result.skipped) +
+                                 " skipped; see the warnings above)");
       }
     } else if (node.type == sc::NodeType::Mesh) {
       const std::string file = sc::resolve_path(scenario, node.mesh.file);
