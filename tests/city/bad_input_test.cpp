@@ -365,7 +365,7 @@ TEST(CityBadInput, FeaturesWithoutGeometryAreSkippedAndNamed) {
   const auto o = build(write(dir / "s.yaml", scenario(kFlatGround + buildings_node("b.geojson"))));
   ASSERT_FALSE(o.built);
   EXPECT_HAS(o.error, (dir / "b.geojson").string());
-  EXPECT_HAS(o.error, "2 read, 0 filtered out, 2 skipped");
+  EXPECT_HAS(o.error, "2 read, 0 outside the domain or filtered out, 2 skipped");
   const std::string w = o.all_warnings();
   EXPECT_HAS(w, "feature '1': skipped: no geometry");
   EXPECT_HAS(w, "feature '2': skipped: no geometry");
