@@ -123,7 +123,7 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
   Scene scene;
   for (const auto& node : s.scene) collect(node, Affine{}, s, thickness, scene);
 
-  // City data: read, voxelised, and the estimate checked before any lattice point is seeded.
+  // City data: read, the particle estimate checked (build_city_scene throws above the limit), voxelised.
   SeedResult out;
   CityScene city;
   if (!scene.city.empty()) {
@@ -137,12 +137,6 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
     out.input_files = std::move(city.info.input_files);
     out.estimated_particles = city.info.estimated_particles;
     out.debris_bodies = city.bodies.size();
-    if (out.estimated_particles > s.particle_limit && !options.force) {
-      throw std::runtime_error("the scene would give about " + std::to_string(out.estimated_particles) +
-                               " particles, above particle_limit " + std::to_string(static_cast<std::size_t>(s.particle_limit)) +
-                               "; coarsen dx (the count scales as 1/dx^" + std::to_string(dim) +
-                               "), clip the domain, raise particle_limit, or pass --force");
-    }
   }
 
   Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0};

@@ -348,6 +348,48 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
     }
   }
 
+  // Estimate, before anything is voxelised or seeded: per column of the domain, the solid layers under the
+  // ground plus the water above it below the sea level; plus the layers inside building envelopes.
+  if (scene.has_domain) {
+    const int layers = static_cast<int>(std::lround(thickness / dx));
+    std::vector<std::pair<double, const sc::Region*>> seas;  // level, region
+    for (const PlacedNode& placed : nodes)
+      if (placed.node->type == sc::NodeType::Sea)
+        seas.emplace_back(placed.node->sea.level + placed.frame.t[vertical], &placed.node->sea.region);
+    double level = -std::numeric_limits<double>::max();
+    for (const auto& sea : seas) level = std::max(level, sea.first);
+    double count = 0;
+    const Vec3 extent = scene.domain_hi - scene.domain_lo;
+    const long nx = std::max(1L, std::lround(extent.x / dx));
+    const long ny = dim == 3 ? std::max(1L, std::lround(extent.y / dx)) : 1;
+    for (long j = 0; j < ny; ++j)
+      for (long i = 0; i < nx; ++i) {
+        const Vec3 x{scene.domain_lo.x + (i + 0.5) * dx, dim == 3 ? scene.domain_lo.y + (j + 0.5) * dx : 0, 0};
+        const auto xy = horizontal_of(scene, x);
+        double g = has_terrain ? terrain.sample(xy[0], xy[1]) : floor_z;
+        if (!std::isfinite(g)) g = floor_z;
+        g = std::max(g, floor_z);
+        count += layers;
+        bool wet = false;
+        for (const auto& sea : seas) wet = wet || region_contains(*sea.second, xy[0], xy[1]);
+        if (wet && level > g) count += (std::min(level, scene.domain_hi[vertical]) - g) / dx;
+      }
+    if (dim == 3) {
+      for (std::size_t m = has_terrain ? 1 : 0; m < meshes.size(); ++m) count += mesh_area(meshes[m]) * layers / (dx * dx);
+      // Side walls of the domain, from the ground (about the floor) to the top.
+      const double height = extent.z - (has_terrain ? std::max(0.0, ground_min - floor_z) : 0.0);
+      count += 2.0 * (extent.x + extent.y) * height * layers / (dx * dx);
+    }
+    scene.info.estimated_particles = static_cast<std::size_t>(count);
+    if (count > scenario.particle_limit && !options.force) {
+      throw std::runtime_error("the scene would give about " + std::to_string(scene.info.estimated_particles) +
+                               " particles, above particle_limit " +
+                               std::to_string(static_cast<std::size_t>(scenario.particle_limit)) +
+                               "; coarsen dx (the count scales as 1/dx^" + std::to_string(dim) +
+                               "), clip the domain, raise particle_limit, or pass --force");
+    }
+  }
+
   // One level set of every static solid of the city data.
   if (!meshes.empty()) {
     std::vector<const TriangleMesh*> pointers;
@@ -478,39 +520,6 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
     }
   }
 
-  // Estimate, before any lattice point is seeded: per column of the domain, the solid layers under the
-  // ground plus the water above it below the sea level; plus the layers inside building envelopes.
-  if (scene.has_domain) {
-    const int layers = static_cast<int>(std::lround(thickness / dx));
-    const double level = [&] {
-      double l = -std::numeric_limits<double>::max();
-      for (const SeaRegion& s : scene.seas) l = std::max(l, s.level);
-      return l;
-    }();
-    double count = 0;
-    const Vec3 extent = scene.domain_hi - scene.domain_lo;
-    const long nx = std::max(1L, std::lround(extent.x / dx));
-    const long ny = dim == 3 ? std::max(1L, std::lround(extent.y / dx)) : 1;
-    for (long j = 0; j < ny; ++j)
-      for (long i = 0; i < nx; ++i) {
-        const Vec3 x{scene.domain_lo.x + (i + 0.5) * dx, dim == 3 ? scene.domain_lo.y + (j + 0.5) * dx : 0, 0};
-        const auto xy = horizontal_of(scene, x);
-        double g = has_terrain ? terrain.sample(xy[0], xy[1]) : floor_z;
-        if (!std::isfinite(g)) g = floor_z;
-        g = std::max(g, floor_z);
-        count += layers;
-        bool wet = false;
-        for (const SeaRegion& s : scene.seas) wet = wet || region_contains(*s.region, xy[0], xy[1]);
-        if (wet && level > g) count += (std::min(level, scene.domain_hi[vertical]) - g) / dx;
-      }
-    if (dim == 3) {
-      for (std::size_t m = has_terrain ? 1 : 0; m < meshes.size(); ++m) count += mesh_area(meshes[m]) * layers / (dx * dx);
-      // Side walls of the domain, from the ground (about the floor) to the top.
-      const double height = extent.z - (has_terrain ? std::max(0.0, ground_min - floor_z) : 0.0);
-      count += 2.0 * (extent.x + extent.y) * height * layers / (dx * dx);
-    }
-    scene.info.estimated_particles = static_cast<std::size_t>(count);
-  }
   scene.info.debris_bodies = scene.bodies.size();
   return scene;
 }

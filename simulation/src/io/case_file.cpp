@@ -21,8 +21,7 @@ void write_case(const std::filesystem::path& path, const CaseData& data) {
     write_attribute<double>(f.get(), "dx", data.dx, file, "/");
     write_string_attribute(f.get(), "hash", data.hash, file, "/");
     write_string_attribute(f.get(), "crs_wkt", data.crs_wkt, file, "/");
-    write_attribute<double>(f.get(), "origin_x", data.origin[0], file, "/");
-    write_attribute<double>(f.get(), "origin_y", data.origin[1], file, "/");
+    write_double_array_attribute(f.get(), "origin", {data.origin[0], data.origin[1]}, file, "/");
     write_string_attribute(f.get(), "buildings_json", data.buildings_json, file, "/");
     write_string_attribute(f.get(), "gauges_json", data.gauges_json, file, "/");
     write_string_attribute(f.get(), "inputs_json", data.inputs_json, file, "/");
@@ -59,8 +58,8 @@ CaseData read_case(const std::filesystem::path& path) {
   data.dx = read_attribute<double>(f.get(), "dx", file, "/");
   data.hash = read_string_attribute(f.get(), "hash", file, "/");
   data.crs_wkt = read_string_attribute(f.get(), "crs_wkt", file, "/");
-  data.origin = {read_attribute<double>(f.get(), "origin_x", file, "/"),
-                 read_attribute<double>(f.get(), "origin_y", file, "/")};
+  const std::vector<double> origin = read_double_array_attribute(f.get(), "origin", 2, file, "/");
+  data.origin = {origin[0], origin[1]};
   data.buildings_json = read_string_attribute(f.get(), "buildings_json", file, "/");
   data.gauges_json = read_string_attribute(f.get(), "gauges_json", file, "/");
   data.inputs_json = read_string_attribute(f.get(), "inputs_json", file, "/");

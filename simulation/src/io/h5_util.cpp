@@ -257,6 +257,33 @@ std::vector<T> read_dataset(hid_t loc, const char* name, std::size_t rows, std::
   return out;
 }
 
+void write_double_array_attribute(hid_t obj, const char* name, const std::vector<double>& values,
+                                  const std::string& file, std::string_view where) {
+  QuietErrors quiet;
+  const std::string what = "writing attribute " + std::string(name) + " of " + std::string(where);
+  if (has_attribute(obj, name)) check(H5Adelete(obj, name), file, what);
+  const hsize_t n = values.size();
+  H5Handle space = check_space(H5Screate_simple(1, &n, nullptr), file, what);
+  H5Handle attr = check_attr(H5Acreate2(obj, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), file, what);
+  check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, values.data()), file, what);
+}
+
+std::vector<double> read_double_array_attribute(hid_t obj, const char* name, std::size_t count,
+                                                const std::string& file, std::string_view where) {
+  QuietErrors quiet;
+  if (!has_attribute(obj, name)) refuse(file, "missing attribute " + std::string(name) + " of " + std::string(where));
+  const std::string what = "reading attribute " + std::string(name) + " of " + std::string(where);
+  H5Handle attr = check_attr(H5Aopen(obj, name, H5P_DEFAULT), file, what);
+  H5Handle space = check_space(H5Aget_space(attr.get()), file, what);
+  H5Handle type = check_type(H5Aget_type(attr.get()), file, what);
+  if (H5Sget_simple_extent_npoints(space.get()) != static_cast<hssize_t>(count) || !type_matches<double>(type.get()))
+    refuse(file, "attribute " + std::string(name) + " of " + std::string(where) + " is not " + std::to_string(count) +
+                     " float64 values");
+  std::vector<double> values(count);
+  check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, values.data()), file, what);
+  return values;
+}
+
 #define INUNDATE_IO_INSTANTIATE(T)                                                                            \
   template void write_attribute<T>(hid_t, const char*, T, const std::string&, std::string_view);             \
   template T read_attribute<T>(hid_t, const char*, const std::string&, std::string_view);                    \

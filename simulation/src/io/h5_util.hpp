@@ -114,6 +114,11 @@ void write_string_attribute(hid_t obj, const char* name, std::string_view value,
 template <class T>
 T read_attribute(hid_t obj, const char* name, const std::string& file, std::string_view where);
 std::string read_string_attribute(hid_t obj, const char* name, const std::string& file, std::string_view where);
+// A one-dimensional float64 attribute of exactly `values.size()` / `count` elements.
+void write_double_array_attribute(hid_t obj, const char* name, const std::vector<double>& values,
+                                  const std::string& file, std::string_view where);
+std::vector<double> read_double_array_attribute(hid_t obj, const char* name, std::size_t count,
+                                                const std::string& file, std::string_view where);
 
 // A contiguous dataset of shape rows (x cols when cols > 0) holding `data` (rows*max(cols,1) values).
 template <class T>

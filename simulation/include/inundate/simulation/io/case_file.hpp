@@ -5,7 +5,7 @@
 // layout (format "inundate-case-1"), written atomically (PATH.tmp, then renamed):
 //   /   attributes: format = "inundate-case-1", dimension (int32), dx (float64), hash (string: of the
 //       scenario's geometry and every input file), crs_wkt (string, "" for analytic scenes),
-//       origin (float64[2] as origin_x, origin_y: the local origin in CRS coordinates),
+//       origin (float64[2]: the local origin in CRS coordinates, easting and northing),
 //       buildings_json (string: [{id, ground, roof, wall_particles, attributes{}, footprint[[[x, y]...]...]}]),
 //       gauges_json (string: gauges of gauge nodes, [{name, type, position[3], axis, direction}]),
 //       inputs_json (string: ["absolute input path", ...])
