@@ -14,6 +14,7 @@ struct LevelSet::Impl {
   std::unique_ptr<openvdb::FloatGrid::ConstAccessor> accessor;
   std::vector<openvdb::FloatGrid::Ptr> parts;  // each mesh's own level set (kept when there are several)
   std::vector<openvdb::FloatGrid::ConstAccessor> part_accessors;
+  std::vector<openvdb::BBoxd> part_bounds;  // world bounds of each part's active voxels
   double band = 0.0;  // distance returned beyond the band (outside: +, inside: −)
 };
 
@@ -73,12 +74,19 @@ LevelSet::LevelSet(const std::vector<const TriangleMesh*>& meshes, double dx, in
   impl_->band = background;
   impl_->grid = united;
   impl_->accessor = std::make_unique<openvdb::FloatGrid::ConstAccessor>(united->getConstAccessor());
-  for (const auto& part : impl_->parts) impl_->part_accessors.push_back(part->getConstAccessor());
+  for (const auto& part : impl_->parts) {
+    impl_->part_accessors.push_back(part->getConstAccessor());
+    openvdb::CoordBBox box;
+    part->tree().evalActiveVoxelBoundingBox(box);
+    impl_->part_bounds.emplace_back(part->indexToWorld(box.min()), part->indexToWorld(box.max()));
+  }
 }
 
 int LevelSet::parts_below(const sim::Vec3& x, double below, int enough) const {
   int count = 0;
+  const openvdb::Vec3d world(x.x, x.y, x.z);
   for (std::size_t k = 0; k < impl_->parts.size() && count < enough; ++k) {
+    if (!impl_->part_bounds[k].isInside(world)) continue;  // beyond the band: far outside that part
     const openvdb::Vec3d index = impl_->parts[k]->transform().worldToIndex(openvdb::Vec3d(x.x, x.y, x.z));
     if (openvdb::tools::BoxSampler::sample(impl_->part_accessors[k], index) < below) ++count;
   }

@@ -67,12 +67,24 @@ struct LevelSetSolid final : Solid {
   // as outside (as it does for the analytic solids), whatever the sign of its rounding.
   bool contains(const Vec3& x) const override { return distance(x) < -surface_tolerance; }
   double wet_depth(const Vec3& x) const override {
+    const double depth = -distance(x);
+    // min(φ) only ever underestimates a depth (the union's boundary is no nearer than a part's), so a point
+    // deeper than the layers needs no correction.
+    if (depth > search_radius) return depth;
     if (const auto j = junction(x)) return j->depth;
-    return -distance(x);
+    return depth;
   }
   Vec3 outward_normal(const Vec3& x, double e, int dim) const override {
     if (const auto j = junction(x)) return j->normal;
-    return Solid::outward_normal(x, e, dim);
+    Vec3 n{};  // ∇φ of the union by central differences
+    for (int d = 0; d < dim; ++d) {
+      Vec3 a = x, b = x;
+      a[d] += e;
+      b[d] -= e;
+      n[d] = (distance(a) - distance(b)) / (2 * e);
+    }
+    const double nn = sim::norm(n);
+    return nn > 0 ? n / nn : n;
   }
   double surface_tolerance = 0.0;
   double lattice_dx = 0.0;      // > 0: correct depths inside two parts (junction())
