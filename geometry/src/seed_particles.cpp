@@ -90,6 +90,7 @@ void collect(const sc::SceneNode& node, const Affine& parent, const sc::Scenario
     case sc::NodeType::Buildings:
     case sc::NodeType::Mesh:
     case sc::NodeType::Sea:
+    case sc::NodeType::Bore:
     case sc::NodeType::Domain:
     case sc::NodeType::Debris:
     case sc::NodeType::Gauge:
@@ -248,7 +249,7 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
                                std::to_string(dx) + " m)");
   for (const auto& sea : city.seas)
     if (sea.count == 0)
-      throw std::runtime_error("sea node " + sea.name + " holds no fluid particle: inside the domain and its region, "
+      throw std::runtime_error(sea.name + " holds no fluid particle: inside the domain and its region, "
                                "the water below the level " + format_metres(sea.level) + " is nowhere deeper than about "
                                "dx = " + format_metres(dx) + " (fluid particles keep dx/2 from the ground); lower the "
                                "ground, raise the level, widen the region, or refine dx");

@@ -416,15 +416,24 @@ const Section<MeshNode>& mesh_section() {
   return section;
 }
 
+std::vector<Field<SeaNode>> sea_fields() {
+  return {
+      number_field("level", &SeaNode::level, Range::any(), Need::Required),
+      written_when(section_field("region", &SeaNode::region, region_section()),
+                   std::function<bool(const SeaNode&)>([](const SeaNode& sea) { return !sea.region.empty(); })),
+      vector_field("velocity", &SeaNode::velocity, zeros),
+  };
+}
+
 const Section<SeaNode>& sea_section() {
-  static const Section<SeaNode> section(
-      "in a sea node",
-      {
-          number_field("level", &SeaNode::level, Range::any(), Need::Required),
-          written_when(section_field("region", &SeaNode::region, region_section()),
-                       std::function<bool(const SeaNode&)>([](const SeaNode& sea) { return !sea.region.empty(); })),
-          vector_field("velocity", &SeaNode::velocity, zeros),
-      });
+  static const Section<SeaNode> section("in a sea node", sea_fields());
+  return section;
+}
+
+// A bore: a water body released at t = 0 (dam-break style), with the keys of a sea. Seeded before the seas,
+// so that where its region overlaps a sea the bore's level holds.
+const Section<SeaNode>& bore_section() {
+  static const Section<SeaNode> section("in a bore node", sea_fields());
   return section;
 }
 
@@ -611,6 +620,7 @@ const std::vector<NodeTypeEntry>& node_types() {
       part_entry("buildings", NodeType::Buildings, &SceneNode::buildings, buildings_section()),
       part_entry("mesh", NodeType::Mesh, &SceneNode::mesh, mesh_section()),
       part_entry("sea", NodeType::Sea, &SceneNode::sea, sea_section()),
+      part_entry("bore", NodeType::Bore, &SceneNode::sea, bore_section()),
       debris_entry(),
       gauge_entry(),
       part_entry("clip", NodeType::Clip, &SceneNode::clip, clip_section()),

@@ -25,7 +25,8 @@ void add_node_bounds(const SceneNode& node, std::vector<const Transform*>& chain
 
 bool contains_water(const std::vector<SceneNode>& nodes) {
   return std::any_of(nodes.begin(), nodes.end(), [](const SceneNode& node) {
-    return node.type == NodeType::Water || node.type == NodeType::Sea || contains_water(node.children);
+    return node.type == NodeType::Water || node.type == NodeType::Sea || node.type == NodeType::Bore ||
+           contains_water(node.children);
   });
 }
 
@@ -65,12 +66,12 @@ std::string needs_crs(const SceneNode& node) {
 // City data placed in the 3D local frame: a 2D scenario takes it along its `section`.
 bool is_city_data(NodeType type) {
   return type == NodeType::Terrain || type == NodeType::Buildings || type == NodeType::Mesh ||
-         type == NodeType::Sea || type == NodeType::Clip;
+         type == NodeType::Sea || type == NodeType::Bore || type == NodeType::Clip;
 }
 
 bool needs_domain(NodeType type) {
   return type == NodeType::Terrain || type == NodeType::Buildings || type == NodeType::Mesh ||
-         type == NodeType::Sea;
+         type == NodeType::Sea || type == NodeType::Bore;
 }
 
 }  // namespace

@@ -354,7 +354,7 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
     const int layers = static_cast<int>(std::lround(thickness / dx));
     std::vector<std::pair<double, const sc::Region*>> seas;  // level, region
     for (const PlacedNode& placed : nodes)
-      if (placed.node->type == sc::NodeType::Sea)
+      if (placed.node->type == sc::NodeType::Sea || placed.node->type == sc::NodeType::Bore)
         seas.emplace_back(placed.node->sea.level + placed.frame.t[vertical], &placed.node->sea.region);
     double level = -std::numeric_limits<double>::max();
     for (const auto& sea : seas) level = std::max(level, sea.first);
@@ -431,7 +431,8 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
     scene.solids.push_back(std::move(tank));
   }
 
-  // Debris bodies and the sea.
+  // Debris bodies, bores and seas, gauges.
+  std::size_t bores_seen = 0;
   for (const PlacedNode& placed : nodes) {
     const sc::SceneNode& node = *placed.node;
     if (node.type == sc::NodeType::Debris) {
@@ -463,14 +464,20 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
         solid->body = id;
         scene.bodies.push_back(std::move(solid));
       }
-    } else if (node.type == sc::NodeType::Sea) {
-      if (!scene.has_domain) throw std::runtime_error("sea " + label(node) + " needs a domain node");
+    } else if (node.type == sc::NodeType::Sea || node.type == sc::NodeType::Bore) {
+      const bool bore = node.type == sc::NodeType::Bore;
+      if (!scene.has_domain) throw std::runtime_error((bore ? "bore " : "sea ") + label(node) + " needs a domain node");
       SeaRegion sea;
       sea.level = node.sea.level + placed.frame.t[vertical];
       sea.region = &node.sea.region;
       sea.velocity = placed.frame.rotate(to_vec(node.sea.velocity));
-      sea.name = label(node);
-      scene.seas.push_back(sea);
+      sea.name = (bore ? "bore " : "sea ") + label(node);
+      // Bores first: a lattice point takes the first water body whose region and level hold it.
+      if (bore) {
+        scene.seas.insert(scene.seas.begin() + static_cast<std::ptrdiff_t>(bores_seen++), sea);
+      } else {
+        scene.seas.push_back(sea);
+      }
     } else if (node.type == sc::NodeType::Gauge) {
       const sc::GaugeNode& g = node.gauge;
       sc::GaugeSpec spec = g.gauge;

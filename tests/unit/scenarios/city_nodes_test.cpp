@@ -1,4 +1,4 @@
-// The city node types (domain, terrain, buildings, mesh, sea, debris, gauge, clip) and the top-level keys of
+// The city node types (domain, terrain, buildings, mesh, sea, bore, debris, gauge, clip) and the top-level keys of
 // city scenarios (crs, origin, section, particle_limit): defaults, round trip, overrides and bad input.
 #include <gtest/gtest.h>
 

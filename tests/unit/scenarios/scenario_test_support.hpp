@@ -114,6 +114,7 @@ inline void expect_same_node(const SceneNode& a, const SceneNode& b) {
       EXPECT_EQ(a.mesh.repair, b.mesh.repair);
       break;
     case NodeType::Sea:
+    case NodeType::Bore:
       EXPECT_EQ(a.sea.level, b.sea.level);
       EXPECT_EQ(a.sea.region.min, b.sea.region.min);
       EXPECT_EQ(a.sea.region.max, b.sea.region.max);

@@ -19,7 +19,7 @@ struct Transform {
   Vec rotation_deg{0, 0, 0};
 };
 
-enum class NodeType { Group, Box, Polygon, Water, Terrain, Buildings, Mesh, Sea, Domain, Debris, Gauge, Clip };
+enum class NodeType { Group, Box, Polygon, Water, Terrain, Buildings, Mesh, Sea, Domain, Debris, Gauge, Clip, Bore };
 
 // A box: axis-aligned in the node's own frame, from `min` to `max`.
 //  - as a solid (`hollow: false`): the box volume is solid, wall layers fill it from its surface inward;
@@ -117,7 +117,8 @@ struct Region {
   bool empty() const { return !min && polygon.empty(); }
 };
 
-// Water everywhere below `level` (local z; 2D: y) inside `region` and the domain, outside solids.
+// Water everywhere below `level` (local z; 2D: y) inside `region` and the domain, outside solids. A `bore`
+// node has the same keys (stored in SceneNode::sea): a water body above the sea released at t = 0.
 struct SeaNode {
   double level = 0.0;
   Region region;
