@@ -221,3 +221,35 @@ TEST(SceneNodes, HiloDemWithoutCrsAndLonLatGauges) {
   EXPECT_NEAR(c.seed.gauges[1].position[1], 2184222.23 - 2184251.6, 0.1);
   fs::remove_all(out);
 }
+
+TEST(SceneNodes, BoreStandsAboveTheSeaInItsRegion) {
+  const fs::path dir = fresh_dir("bore");
+  // A flat basin 20 × 4 m: a sea 1 m deep everywhere, and a bore 3 m high over x in [14, 20].
+  const Built b = build(dir, R"(name: bore
+dimension: 3
+dx: 0.25
+duration: 1
+scene:
+  - {type: domain, name: basin, min: [0, 0, 0], max: [20, 4, 5]}
+  - {type: sea, name: sea, level: 1}
+  - {type: bore, name: wave, level: 3, region: {min: [14, 0], max: [20, 4]}, velocity: [-1, 0, 0]}
+)");
+  const sim::Particles& p = b.prepared.seed.particles;
+  std::size_t in_bore = 0, in_sea = 0, wrong = 0;
+  for (std::size_t q = 0; q < p.size(); ++q) {
+    if (p.kind[q] != sim::Kind::Fluid) continue;
+    const auto& x = p.position[q];
+    if (x.x > 14) {
+      ++in_bore;
+      if (x.z > 3 || p.velocity[q].x != -1.0) ++wrong;
+    } else {
+      ++in_sea;
+      if (x.z > 1 || p.velocity[q].x != 0.0) ++wrong;
+    }
+  }
+  // Lattice counts: the bore 24 × 16 columns × 12 layers, the sea 56 × 16 columns × 4 layers.
+  EXPECT_EQ(in_bore, 24u * 16u * 12u);
+  EXPECT_EQ(in_sea, 56u * 16u * 4u);
+  EXPECT_EQ(wrong, 0u);
+  fs::remove_all(dir);
+}
