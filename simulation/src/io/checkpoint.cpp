@@ -85,10 +85,81 @@ RunState read_state(hid_t root, const std::string& file) {
   return s;
 }
 
+void write_fields(hid_t root, const char* name, const fields::MaxFieldsState& m, const std::string& file) {
+  const std::string where = std::string("/") + name;
+  H5Handle g = create_group(root, name, file, where);
+  write_attribute<std::int32_t>(g.get(), "dimension", m.dimension, file, where);
+  write_attribute<double>(g.get(), "dx", m.dx, file, where);
+  write_attribute<double>(g.get(), "threshold", m.threshold, file, where);
+  write_attribute<double>(g.get(), "last_update_time", m.last_update_time, file, where);
+  write_attribute<std::int64_t>(g.get(), "updates", m.updates, file, where);
+  write_attribute<double>(g.get(), "x0", m.grid.x0, file, where);
+  write_attribute<double>(g.get(), "y0", m.grid.y0, file, where);
+  write_attribute<double>(g.get(), "cell", m.grid.cell, file, where);
+  write_attribute<std::int32_t>(g.get(), "nx", m.grid.nx, file, where);
+  write_attribute<std::int32_t>(g.get(), "ny", m.grid.ny, file, where);
+  const auto rows = static_cast<std::size_t>(m.grid.ny), cols = static_cast<std::size_t>(m.grid.nx);
+  const std::size_t n = rows * cols;
+  const auto put = [&](const char* field, const std::vector<double>& v) {
+    if (v.size() != n) refuse(file, where + "/" + field + " has " + std::to_string(v.size()) + " values, expected " +
+                                        std::to_string(n));
+    write_dataset<double>(g.get(), field, v.data(), rows, cols, file, where);
+  };
+  put("ground", m.ground);
+  put("depth_max", m.depth_max);
+  put("speed_max", m.speed_max);
+  put("momentum_flux_max", m.momentum_flux_max);
+  put("arrival_time", m.arrival_time);
+  put("duration", m.duration);
+  if (m.building.size() != n) refuse(file, where + "/building has the wrong size");
+  write_dataset<std::uint8_t>(g.get(), "building", m.building.data(), rows, cols, file, where);
+}
+
+std::optional<fields::MaxFieldsState> read_fields(hid_t root, const char* name, const std::string& file) {
+  if (!has_link(root, name)) return std::nullopt;
+  const std::string where = std::string("/") + name;
+  H5Handle g = open_group(root, name, file, where);
+  fields::MaxFieldsState m;
+  m.dimension = read_attribute<std::int32_t>(g.get(), "dimension", file, where);
+  m.dx = read_attribute<double>(g.get(), "dx", file, where);
+  m.threshold = read_attribute<double>(g.get(), "threshold", file, where);
+  m.last_update_time = read_attribute<double>(g.get(), "last_update_time", file, where);
+  m.updates = read_attribute<std::int64_t>(g.get(), "updates", file, where);
+  m.grid.x0 = read_attribute<double>(g.get(), "x0", file, where);
+  m.grid.y0 = read_attribute<double>(g.get(), "y0", file, where);
+  m.grid.cell = read_attribute<double>(g.get(), "cell", file, where);
+  m.grid.nx = read_attribute<std::int32_t>(g.get(), "nx", file, where);
+  m.grid.ny = read_attribute<std::int32_t>(g.get(), "ny", file, where);
+  if (m.grid.nx <= 0 || m.grid.ny <= 0) refuse(file, where + ": the grid is empty");
+  const auto rows = static_cast<std::size_t>(m.grid.ny), cols = static_cast<std::size_t>(m.grid.nx);
+  m.ground = read_dataset<double>(g.get(), "ground", rows, cols, file, where);
+  m.depth_max = read_dataset<double>(g.get(), "depth_max", rows, cols, file, where);
+  m.speed_max = read_dataset<double>(g.get(), "speed_max", rows, cols, file, where);
+  m.momentum_flux_max = read_dataset<double>(g.get(), "momentum_flux_max", rows, cols, file, where);
+  m.arrival_time = read_dataset<double>(g.get(), "arrival_time", rows, cols, file, where);
+  m.duration = read_dataset<double>(g.get(), "duration", rows, cols, file, where);
+  m.building = read_dataset<std::uint8_t>(g.get(), "building", rows, cols, file, where);
+  return m;
+}
+
+H5Handle open_checkpoint(const std::filesystem::path& path, const std::string& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) refuse(file, "checkpoint not found");
+  if (H5Fis_hdf5(file.c_str()) <= 0) refuse(file, "is not an HDF5 file, so not a checkpoint");
+  H5Handle f = check_file(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), file, "opening");
+  if (!has_attribute(f.get(), "format")) refuse(file, "has no format attribute; not an inundate checkpoint");
+  const std::string format = read_string_attribute(f.get(), "format", file, "/");
+  if (format != kCheckpointFormat)
+    refuse(file, "has format \"" + format + "\", expected \"" + kCheckpointFormat +
+                     "\"; refusing to resume from it");
+  return f;
+}
+
 }  // namespace
 
 void write_checkpoint(const std::filesystem::path& path, const Particles& p, const RunState& s,
-                      const std::string& scenario_hash) {
+                      const std::string& scenario_hash, const fields::MaxFieldsState* fields,
+                      const fields::MaxFieldsState* fields_end) {
   const std::string file = path.string();
   const std::filesystem::path tmp = temp_path_for(path);
   const std::string tmp_file = tmp.string();
@@ -105,6 +176,8 @@ void write_checkpoint(const std::filesystem::path& path, const Particles& p, con
       write_particle_fields(particles.get(), "/particles", p, kAllFields, tmp_file);
     }
     write_state(f.get(), s, tmp_file);
+    if (fields != nullptr) write_fields(f.get(), "fields", *fields, tmp_file);
+    if (fields_end != nullptr) write_fields(f.get(), "fields_end", *fields_end, tmp_file);
     check(f.close(), tmp_file, "closing");
   } catch (...) {
     std::error_code ec;
@@ -117,16 +190,7 @@ void write_checkpoint(const std::filesystem::path& path, const Particles& p, con
 Checkpoint read_checkpoint(const std::filesystem::path& path) {
   const std::string file = path.string();
   QuietErrors quiet;
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) refuse(file, "checkpoint not found");
-  if (H5Fis_hdf5(file.c_str()) <= 0) refuse(file, "is not an HDF5 file, so not a checkpoint");
-  H5Handle f = check_file(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), file, "opening");
-
-  if (!has_attribute(f.get(), "format")) refuse(file, "has no format attribute; not an inundate checkpoint");
-  const std::string format = read_string_attribute(f.get(), "format", file, "/");
-  if (format != kCheckpointFormat)
-    refuse(file, "has format \"" + format + "\", expected \"" + kCheckpointFormat +
-                     "\"; refusing to resume from it");
+  H5Handle f = open_checkpoint(path, file);
 
   Checkpoint c;
   c.scenario_hash = read_string_attribute(f.get(), "scenario_hash", file, "/");
@@ -141,6 +205,24 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   }
   c.particles.dimension = dimension;
   c.state = read_state(f.get(), file);
+  c.fields = read_fields(f.get(), "fields", file);
+  c.fields_end = read_fields(f.get(), "fields_end", file);
+  check(f.close(), file, "closing");
+  return c;
+}
+
+CheckpointFields read_checkpoint_fields(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  QuietErrors quiet;
+  H5Handle f = open_checkpoint(path, file);
+  CheckpointFields c;
+  {
+    H5Handle state = open_group(f.get(), "state", file, "/state");
+    c.time = read_attribute<double>(state.get(), "time", file, "/state");
+    c.step = read_attribute<std::int64_t>(state.get(), "step", file, "/state");
+  }
+  c.fields = read_fields(f.get(), "fields", file);
+  c.fields_end = read_fields(f.get(), "fields_end", file);
   check(f.close(), file, "closing");
   return c;
 }

@@ -14,11 +14,20 @@
 //                volume_error_max float64, volume_error_last float64
 //   /state/statistics/times  attributes (PhaseTimes, float64 seconds): neighbours, ppe_assembly,
 //                ppe_solve, other, output
+//   /fields      (inundation maps, fields/max_fields.hpp; only when the run keeps them) attributes:
+//                dimension int32, dx, threshold, last_update_time float64, updates int64, x0, y0, cell
+//                float64, nx, ny int32; datasets (ny x nx, row 0 south): ground, depth_max, speed_max,
+//                momentum_flux_max, arrival_time, duration float64, building uint8
+//   /fields_end  (same layout) at the end of a completed run whose last step(s) were shortened: the
+//                maps at the end, while /fields goes with the resume point (the state before them)
 // All types are stored little-endian exactly as in memory, so values (infinity included) round-trip
 // bitwise.
 #include <filesystem>
 #include <string>
 
+#include <optional>
+
+#include "inundate/simulation/fields/max_fields.hpp"
 #include "inundate/simulation/particles.hpp"
 #include "inundate/simulation/run_state.hpp"
 
@@ -28,14 +37,25 @@ inline constexpr const char* kCheckpointFormat = "inundate-checkpoint-1";
 
 // Writes atomically: to PATH.tmp, closed and synced to disk, then renamed over `path`; a crash
 // leaves the previous checkpoint intact. Throws std::runtime_error naming the file and operation.
+// `fields`, `fields_end`: written as /fields and /fields_end when given.
 void write_checkpoint(const std::filesystem::path& path, const Particles& p, const RunState& s,
-                      const std::string& scenario_hash);
+                      const std::string& scenario_hash, const fields::MaxFieldsState* fields = nullptr,
+                      const fields::MaxFieldsState* fields_end = nullptr);
 
 struct Checkpoint {
   Particles particles;
   RunState state;
   std::string scenario_hash;
+  std::optional<fields::MaxFieldsState> fields, fields_end;
 };
+
+struct CheckpointFields {
+  std::optional<fields::MaxFieldsState> fields, fields_end;
+  double time = 0;
+  std::int64_t step = 0;
+};
+// Only the maps (and the time) of a checkpoint: `inundate products`. Same refusals as read_checkpoint.
+CheckpointFields read_checkpoint_fields(const std::filesystem::path& path);
 
 // Restores what write_checkpoint wrote. Refuses (std::runtime_error naming the file and what is
 // wrong) a file that is not HDF5, has another format attribute, or lacks or mistypes any field.
