@@ -328,6 +328,17 @@ const Section<SolverSettings>& solver_section() {
   return section;
 }
 
+const Section<MapSettings>& maps_section() {
+  using M = MapSettings;
+  static const Section<M> section(
+      "in outputs.maps", {
+                             number_field("cell", &M::cell, Range::non_negative()),
+                             number_field("arrival_threshold", &M::arrival_threshold, Range::non_negative()),
+                             integer_field("interval_steps", &M::interval_steps, Range::at_least(1)),
+                         });
+  return section;
+}
+
 const Section<OutputSettings>& outputs_section() {
   using O = OutputSettings;
   static const Section<O> section(
@@ -336,6 +347,7 @@ const Section<OutputSettings>& outputs_section() {
                         integer_field("checkpoint_interval", &O::checkpoint_interval, Range::non_negative()),
                         number_field("gauge_interval", &O::gauge_interval, Range::non_negative()),
                         gauges_field(),
+                        section_field("maps", &O::maps, maps_section()),
                     });
   return section;
 }

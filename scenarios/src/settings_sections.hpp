@@ -12,6 +12,7 @@ const Section<Scenario>& scenario_section();
 const Section<FluidSettings>& fluid_section();
 const Section<SolverSettings>& solver_section();
 const Section<OutputSettings>& outputs_section();
+const Section<MapSettings>& maps_section();
 const Section<GaugeSpec>& gauge_section();
 const Section<Transform>& transform_section();
 // The keys of a gauge node besides name (kind, coordinates, position, axis, direction).

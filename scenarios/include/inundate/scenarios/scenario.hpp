@@ -201,11 +201,19 @@ struct SolverSettings {
   int reorder_interval = 20;            // steps between reorders of particles by cell
 };
 
+// Inundation maps (outputs.maps): depth_max, arrival_time, ... on a horizontal grid (README, Outputs).
+struct MapSettings {
+  double cell = 0.0;                // m; 0 = 2·dx
+  double arrival_threshold = 0.1;   // m: a cell is wet while its depth exceeds this
+  int interval_steps = 1;           // update the maps every this many steps
+};
+
 struct OutputSettings {
   double snapshot_interval = 0.05;  // s of simulated time; 0 = none but the last
   int checkpoint_interval = 200;    // steps; 0 = none
   std::vector<GaugeSpec> gauges;
   double gauge_interval = 0.0;      // s; 0 = every step
+  MapSettings maps;
 };
 
 // A 2D scenario of city data is the vertical section of the local 3D frame along the line from `from` to
