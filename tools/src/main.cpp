@@ -12,6 +12,7 @@
 #include "inundate/scenarios/scenario_loader.hpp"
 #include "inundate/tools/bench.hpp"
 #include "inundate/tools/build_case.hpp"
+#include "inundate/tools/products.hpp"
 #include "inundate/tools/run_scenario.hpp"
 
 #ifndef INUNDATE_VERSION
@@ -92,6 +93,17 @@ int run_command(const RunArguments& args) {
   return result.exit_code;
 }
 
+int products_command(const std::string& run_dir) {
+  try {
+    const tools::ProductInputs inputs = tools::read_product_inputs(run_dir);
+    for (const fs::path& f : tools::write_products(run_dir, inputs)) std::printf("%s\n", f.string().c_str());
+  } catch (const std::exception& e) {
+    print_error(e.what());
+    return tools::kExitError;
+  }
+  return 0;
+}
+
 int run_main(int argc, char** argv) {
   CLI::App app{"inundate: urban tsunami inundation with incompressible SPH (ISPH)", "inundate"};
   app.set_version_flag("--version", "inundate " INUNDATE_VERSION, "print the version and exit");
@@ -132,6 +144,14 @@ int run_main(int argc, char** argv) {
       ->allow_extra_args(false);
   build->add_flag("--force", build_args.force, "build even when the particle estimate exceeds particle_limit");
 
+  std::string products_dir;
+  CLI::App* products = app.add_subcommand("products", "write the inundation maps of a run again (from its last checkpoint)");
+  products->footer(
+      "Reads RUN_DIR/case.h5 and the maps in RUN_DIR/checkpoint.h5 (a finished or interrupted run) and writes\n"
+      "3D: depth_max, arrival_time, speed_max, momentum_flux_max, duration (.tif and .png), exposure.csv and\n"
+      "exposure.geojson (with buildings); 2D: profiles.csv. Prints the files written.");
+  products->add_option("run_dir", products_dir, "the output directory of `inundate run`")->required()->type_name("RUN_DIR");
+
   tools::BenchOptions bench_args;
   CLI::App* bench = app.add_subcommand("bench", "time solver steps on generated cases");
   bench->add_option("--particles", bench_args.particles, "particle counts (default: 100000 1000000)")
@@ -162,6 +182,7 @@ int run_main(int argc, char** argv) {
   if (run->parsed()) return run_command(run_args);
   if (build->parsed()) return build_command(build_args);
   if (bench->parsed()) return tools::run_bench(bench_args);
+  if (products->parsed()) return products_command(products_dir);
   return 2;
 }
 

@@ -23,6 +23,7 @@
 #include "inundate/simulation/neighbours.hpp"
 #include "inundate/tools/gauge_log.hpp"
 #include "inundate/tools/interrupt.hpp"
+#include "inundate/tools/products.hpp"
 #include "inundate/tools/scenario_hash.hpp"
 #include "inundate/tools/solver_setup.hpp"
 
@@ -117,6 +118,9 @@ class Run {
   void sample_gauges(const sim::NeighbourList& list);
   void fill_summary(Status status, const std::string& message);
   void collect_gauges(RunResult& result);
+  void update_maps();
+  void write_run_products();
+  void checkpoint_now(const std::filesystem::path& path);
 
   const scenarios::Scenario& scenario_;
   const RunOptions& options_;
@@ -145,6 +149,8 @@ class Run {
   bool outputs_started_ = false;
   RunSummary summary_;
   sim::io::Checkpoint checkpoint_;  // the one resumed from (particles moved out)
+  sim::fields::MaxFields maps_;     // inundation maps (products.hpp)
+  std::optional<sim::fields::MaxFieldsState> resume_maps_;  // the maps at resume_point_
 };
 
 RunResult Run::execute() {
@@ -235,6 +241,8 @@ void Run::start_fresh() {
   state_ = sim::RunState{};
   const double si = scenario_.outputs.snapshot_interval;
   state_.next_snapshot_time = si > 0.0 ? si : kInf;
+  maps_ = make_max_fields(scenario_, seed_);
+  maps_.update(particles_, state_.time);  // the initial state: wet cells arrive at t = 0
 
   outputs_started_ = true;
   ScopedTimer timer(state_.stats.times.output);
@@ -278,6 +286,23 @@ void Run::start_resumed() {
                              std::to_string(particles_.size()) + " in " + std::to_string(scenario_.dimension) + "D");
   particles_ = std::move(checkpoint_.particles);
   state_ = checkpoint_.state;
+  {
+    sim::fields::MaxFields configured = make_max_fields(scenario_, seed_);
+    if (checkpoint_.fields) {
+      const sim::fields::MaxFieldsState& c = *checkpoint_.fields;
+      const sim::fields::MaxFieldsState& n = configured.state();
+      if (c.grid.x0 != n.grid.x0 || c.grid.y0 != n.grid.y0 || c.grid.cell != n.grid.cell || c.grid.nx != n.grid.nx ||
+          c.grid.ny != n.grid.ny || c.threshold != n.threshold)
+        progress_.warn("outputs.maps differ from those of the checkpoint: the maps keep the checkpoint's grid (cell " +
+                       g6(c.grid.cell) + " m) and arrival threshold (" + g6(c.threshold) + " m)");
+      maps_ = sim::fields::MaxFields(std::move(*checkpoint_.fields));
+      checkpoint_.fields.reset();
+    } else {
+      progress_.warn(paths_.checkpoint.string() + " holds no inundation maps: they start at t=" + g6(state_.time) + " s");
+      maps_ = std::move(configured);
+      maps_.update(particles_, state_.time);
+    }
+  }
   resumed_ = true;
   resumed_from_time_ = state_.time;
   resumed_from_step_ = state_.step;
@@ -341,7 +366,10 @@ Status Run::advance() {
     const bool ending = remaining < 2.0 * stable;
     const double dt = last ? remaining : (ending ? 0.5 * remaining : stable);
     // A longer run would not take these end steps: the final checkpoint is the state before the first of them.
-    if (ending && !resume_point_) resume_point_.emplace(particles_, state_);
+    if (ending && !resume_point_) {
+      resume_point_.emplace(particles_, state_);
+      resume_maps_ = maps_.state();
+    }
 
     const sim::StepReport report = solver_->step(particles_, dt, state_.step, state_.stats.times);
     const double previous_time = state_.time;
@@ -349,6 +377,7 @@ Status Run::advance() {
     ++state_.step;
     state_.dt = dt;
     record_step(report, dt, dt < stable);
+    if (last || state_.step % scenario_.outputs.maps.interval_steps == 0) update_maps();
     steps_.append(state_.time, {dt, static_cast<double>(report.ppe_iterations), report.ppe_residual,
                                 static_cast<double>(report.ppe_unknowns), static_cast<double>(report.free_surface),
                                 report.volume_error_mean, report.volume_error, report.max_speed});
@@ -365,7 +394,7 @@ Status Run::advance() {
       if (!last && ci > 0 && state_.step % ci == 0) {
         gauges_.flush();
         steps_.flush();
-        sim::io::write_checkpoint(paths_.checkpoint, particles_, state_, hash_);
+        checkpoint_now(paths_.checkpoint);
       }
     }
     progress_.update({state_.time, state_.step, dt, report.ppe_iterations});
@@ -403,9 +432,33 @@ void Run::finish_completed() {
   gauges_.flush();
   steps_.flush();
   if (resume_point_)
-    sim::io::write_checkpoint(paths_.checkpoint, resume_point_->first, resume_point_->second, hash_);
+    sim::io::write_checkpoint(paths_.checkpoint, resume_point_->first, resume_point_->second, hash_,
+                              resume_maps_ ? &*resume_maps_ : nullptr, &maps_.state());
   else
-    sim::io::write_checkpoint(paths_.checkpoint, particles_, state_, hash_);
+    checkpoint_now(paths_.checkpoint);
+  write_run_products();
+}
+
+void Run::checkpoint_now(const fs::path& path) {
+  sim::io::write_checkpoint(path, particles_, state_, hash_, &maps_.state());
+}
+
+void Run::update_maps() {
+  ScopedTimer timer(state_.stats.times.other);
+  maps_.update(particles_, state_.time);
+}
+
+// Products are outputs like the others, but a failure to write them does not undo the run: a warning.
+void Run::write_run_products() {
+  try {
+    ProductInputs inputs{maps_.state(), seed_.crs_wkt, seed_.origin, seed_.buildings};
+    const std::vector<fs::path> files = write_products(paths_.dir, inputs);
+    std::string names;
+    for (const fs::path& f : files) names += (names.empty() ? "" : ", ") + f.filename().string();
+    progress_.info("inundation products: " + names);
+  } catch (const std::exception& e) {
+    progress_.warn(std::string("could not write the inundation products: ") + e.what());
+  }
 }
 
 void Run::finish_interrupted() {
@@ -413,7 +466,8 @@ void Run::finish_interrupted() {
     ScopedTimer timer(state_.stats.times.output);
     gauges_.flush();
     steps_.flush();
-    sim::io::write_checkpoint(paths_.checkpoint, particles_, state_, hash_);
+    checkpoint_now(paths_.checkpoint);
+    write_run_products();
   }
   const int sig = interrupt_signal();
   summary_.message = std::string("interrupted") + (sig == SIGTERM ? " by SIGTERM" : sig == SIGINT ? " by SIGINT" : "") +
@@ -445,7 +499,7 @@ void Run::finish_failed(const sim::SimulationFailure& failure) {
       files += "; could not write the last good state to run.h5: " + std::string(e.what());
     }
     try {
-      sim::io::write_checkpoint(paths_.failure_state, particles_, state_, hash_);
+      checkpoint_now(paths_.failure_state);
       summary_.failure_state_file = paths_.failure_state.filename().string();
       files += ", last good state in " + paths_.failure_state.string();
     } catch (const std::exception& e) {

@@ -1,0 +1,41 @@
+#pragma once
+// Inundation products of a run, from its maps (sim::fields::MaxFields):
+//   3D: depth_max.tif, arrival_time.tif, speed_max.tif, momentum_flux_max.tif, duration.tif (Float32, one
+//       band, nodata -9999 where never wet and inside buildings; georeferenced in the case CRS, north up,
+//       row 0 north; without a CRS a local-frame geotransform and no CRS), a PNG quicklook of each (colour
+//       ramp, a colour bar with its min and max drawn in a 5x7 pixel font and also stored as PNG text
+//       metadata legend_min / legend_max / units, building outlines in black); with buildings also
+//       exposure.csv and exposure.geojson (per building: depth_max_around, momentum_flux_max_around).
+//   2D: profiles.csv (x, ground, depth_max, speed_max, momentum_flux_max, arrival_time, duration).
+// `inundate products RUN_DIR` makes them again from RUN_DIR/case.h5 and RUN_DIR/checkpoint.h5.
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "inundate/geometry/seed_particles.hpp"
+#include "inundate/scenarios/scenario.hpp"
+#include "inundate/simulation/fields/max_fields.hpp"
+
+namespace inundate::tools {
+
+inline constexpr float kProductNodata = -9999.0f;
+
+struct ProductInputs {
+  sim::fields::MaxFieldsState maps;
+  std::string crs_wkt;                 // "" for analytic scenes
+  std::array<double, 2> origin{0, 0};  // the local origin in CRS coordinates
+  std::vector<geometry::BuildingRecord> buildings;
+};
+
+// The maps a run of `scenario` keeps over its seeded case (outputs.maps; README, Outputs).
+sim::fields::MaxFields make_max_fields(const scenarios::Scenario& scenario, const geometry::SeedResult& seed);
+
+// Writes the products into `dir` (each file atomically); returns the files written. Throws
+// std::runtime_error naming the file.
+std::vector<std::filesystem::path> write_products(const std::filesystem::path& dir, const ProductInputs& inputs);
+
+// RUN_DIR/case.h5 (CRS, origin, buildings) and the maps of RUN_DIR/checkpoint.h5 (/fields_end, else /fields).
+ProductInputs read_product_inputs(const std::filesystem::path& run_dir);
+
+}  // namespace inundate::tools
