@@ -52,3 +52,7 @@ target_link_libraries(validation_report PRIVATE inundate_tools)
 if(TARGET unit_geometry)
   target_link_libraries(unit_geometry PRIVATE GDAL::GDAL)
 endif()
+# The products tests read the GeoTIFFs back with GDAL.
+if(TARGET unit_tools)
+  target_link_libraries(unit_tools PRIVATE GDAL::GDAL)
+endif()

@@ -44,6 +44,14 @@ grep -q "resuming" "$tmp/stderr" || fail "resumed run: no 'resuming' message"
 grep -q '"resumed": true' half/summary.json || fail "resumed run: summary.json does not say resumed"
 cmp -s "$full/gauges.csv" half/gauges.csv || fail "gauges.csv differs between the full and the resumed run"
 cmp -s "$full/steps.csv" half/steps.csv || fail "steps.csv differs between the full and the resumed run"
+cmp -s "$full/profiles.csv" half/profiles.csv || fail "profiles.csv (2D inundation maps) differs between the full and the resumed run"
+# `inundate products` makes the maps again from case.h5 and the last checkpoint, identical.
+cp half/profiles.csv "$tmp/profiles.before"
+run "$inundate" products half
+[ "$rc" -eq 0 ] || { fail "inundate products: exit code $rc"; show; }
+cmp -s half/profiles.csv "$tmp/profiles.before" || fail "inundate products: profiles.csv differs from the run's"
+run "$inundate" products nothing_here
+[ "$rc" -eq 2 ] || fail "inundate products without a run: exit code $rc, expected 2"
 
 if command -v h5diff >/dev/null 2>&1; then
   # Exact comparison (h5diff without tolerances): the particle arrays of the final checkpoints, and every

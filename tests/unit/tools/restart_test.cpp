@@ -43,6 +43,22 @@ void expect_same_particles(const fs::path& a, const fs::path& b, bool same_outpu
   EXPECT_TRUE(same_bytes(p.normal, q.normal)) << "normal";
   EXPECT_TRUE(same_bytes(p.wall_ref, q.wall_ref)) << "wall_ref";
   EXPECT_TRUE(same_bytes(p.body, q.body)) << "body";
+  // The inundation maps go through the checkpoint too: those of the resume point and those of the end.
+  for (const auto* which : {&sim::io::Checkpoint::fields, &sim::io::Checkpoint::fields_end}) {
+    const auto& f = x.*which;
+    const auto& g = y.*which;
+    if (which == &sim::io::Checkpoint::fields) ASSERT_TRUE(f.has_value());
+    ASSERT_EQ(f.has_value(), g.has_value());
+    if (!f) continue;
+    EXPECT_EQ(f->updates, g->updates);
+    EXPECT_TRUE(same_bytes(std::vector<double>{f->last_update_time}, std::vector<double>{g->last_update_time}));
+    EXPECT_TRUE(same_bytes(f->depth_max, g->depth_max)) << "depth_max";
+    EXPECT_TRUE(same_bytes(f->speed_max, g->speed_max)) << "speed_max";
+    EXPECT_TRUE(same_bytes(f->momentum_flux_max, g->momentum_flux_max)) << "momentum_flux_max";
+    EXPECT_TRUE(same_bytes(f->arrival_time, g->arrival_time)) << "arrival_time";
+    EXPECT_TRUE(same_bytes(f->duration, g->duration)) << "duration";
+    EXPECT_TRUE(same_bytes(f->building, g->building)) << "building";
+  }
 }
 
 // Snapshot `index_a` of run directory `a` holds the same bytes as snapshot `index_b` of `b`.
@@ -94,6 +110,8 @@ TEST_F(Restart, HalfThenResumeToFullIsBitwiseTheUninterruptedRun) {
 
   expect_same_particles(full_->path() / "checkpoint.h5", dir / "checkpoint.h5");
   EXPECT_EQ(read_text(dir / "gauges.csv"), read_text(full_->path() / "gauges.csv"));
+  EXPECT_EQ(read_text(dir / "profiles.csv"), read_text(full_->path() / "profiles.csv")) << "2D inundation maps";
+  EXPECT_FALSE(read_text(dir / "profiles.csv").empty());
   EXPECT_EQ(resumed.summary.snapshots, full_snapshots_);
   expect_same_snapshot(full_->path(), static_cast<int>(full_snapshots_) - 1, dir.path(),
                        static_cast<int>(full_snapshots_) - 1);

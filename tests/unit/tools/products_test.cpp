@@ -1,0 +1,256 @@
+// Inundation products: the maps of a still sea over a known slope (depth, nodata where dry and in a
+// building, the GeoTIFF's geotransform and CRS), the arrival time of a moving front, and
+// `inundate products` (read_product_inputs + write_products) making the same files again.
+#include <gdal_priv.h>
+#include <gtest/gtest.h>
+#include <ogr_spatialref.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "inundate/simulation/fields/max_fields.hpp"
+#include "inundate/simulation/io/checkpoint.hpp"
+#include "inundate/tools/products.hpp"
+#include "tools_test_support.hpp"
+
+namespace inundate::tools {
+namespace {
+
+namespace fs = std::filesystem;
+using sim::fields::MaxFields;
+using testing::quiet_options;
+using testing::read_text;
+using testing::TempDir;
+
+// Ground z = 0.1 x - 1 (rising to the east), a still sea at z = 0.5, a building on [12, 14] x [4, 6].
+constexpr double kDx = 0.25, kLevel = 0.5;
+double slope(double x) { return 0.1 * x - 1.0; }
+
+struct StillSea {
+  std::vector<float> height;
+  sim::fields::GroundSamples ground;
+  sim::fields::Footprint building{{{12, 4}, {14, 4}, {14, 6}, {12, 6}}};
+  sim::Particles particles;
+  StillSea() {
+    // Ground grid: 1 m cells, centres at x = 0..20, y = 0..10.
+    for (int j = 0; j <= 10; ++j)
+      for (int i = 0; i <= 20; ++i) height.push_back(static_cast<float>(slope(i)));
+    ground = {0.0, 0.0, 1.0, 21, 11, &height};
+    particles.dimension = 3;
+    for (int i = 0; i < 80; ++i)
+      for (int j = 0; j < 40; ++j)
+        for (int k = 0; k < 12; ++k) {
+          const double x = (i + 0.5) * kDx, y = (j + 0.5) * kDx, z = -2.5 + (k + 0.5) * kDx;
+          if (z < slope(x) || z > kLevel) continue;
+          if (sim::fields::inside_footprint(building, x, y)) continue;
+          particles.add({x, y, z}, sim::Kind::Fluid);
+        }
+  }
+};
+
+std::string wkt_of(int epsg) {
+  OGRSpatialReference srs;
+  srs.importFromEPSG(epsg);
+  char* text = nullptr;
+  const char* options[] = {"FORMAT=WKT2", nullptr};
+  srs.exportToWkt(&text, options);
+  std::string wkt = text;
+  CPLFree(text);
+  return wkt;
+}
+
+TEST(Products, StillSeaOverASlopeGivesTheExactDepthAndAGeoreferencedRaster) {
+  StillSea sea;
+  const sim::fields::MapGrid grid = sim::fields::grid_over(-0.5, -0.5, 20.5, 10.5, 2 * kDx, 3);
+  MaxFields maps(grid, 3, kDx, 0.1, sea.ground, 0.0, {sea.building});
+  for (int n = 0; n <= 4; ++n) maps.update(sea.particles, 0.1 * n);
+  const auto& m = maps.state();
+
+  TempDir dir;
+  ProductInputs in{m, wkt_of(6677), {50000.0, -30000.0}, {}};
+  geometry::BuildingRecord b;
+  b.id = "b1";
+  b.attributes = {{"use", "house"}};
+  b.footprint = sea.building;
+  in.buildings.push_back(b);
+  const auto files = write_products(dir.path(), in);
+  EXPECT_EQ(files.size(), 12u);
+
+  GDALAllRegister();
+  GDALDataset* ds = static_cast<GDALDataset*>(GDALOpen((dir / "depth_max.tif").c_str(), GA_ReadOnly));
+  ASSERT_NE(ds, nullptr);
+  ASSERT_EQ(ds->GetRasterXSize(), grid.nx);
+  ASSERT_EQ(ds->GetRasterYSize(), grid.ny);
+  GDALRasterBand* band = ds->GetRasterBand(1);
+  EXPECT_EQ(band->GetRasterDataType(), GDT_Float32);
+  int has_nodata = 0;
+  EXPECT_EQ(band->GetNoDataValue(&has_nodata), -9999.0);
+  EXPECT_TRUE(has_nodata);
+  std::vector<float> raster(grid.size());
+  ASSERT_EQ(band->RasterIO(GF_Read, 0, 0, grid.nx, grid.ny, raster.data(), grid.nx, grid.ny, GDT_Float32, 0, 0),
+            CE_None);
+  double gt[6];
+  ASSERT_EQ(ds->GetGeoTransform(gt), CE_None);
+  OGRSpatialReference written, expected;
+  written.importFromWkt(ds->GetProjectionRef());
+  expected.importFromEPSG(6677);
+  EXPECT_TRUE(written.IsSame(&expected)) << ds->GetProjectionRef();
+
+  // The centre of internal cell (i, j) (row 0 south), in CRS coordinates, falls in pixel (i, ny - 1 - j).
+  const int ci = 13, cj = 3;
+  const double X = grid.centre_x(ci) + 50000.0, Y = grid.centre_y(cj) - 30000.0;
+  const double col = (X - gt[0]) / gt[1], row = (Y - gt[3]) / gt[5];
+  std::printf("[products] geotransform %.3f %.3f %.3f %.3f %.3f %.3f; cell (%d, %d) centre (%.3f, %.3f) -> pixel "
+              "(%.3f, %.3f), expected (%.1f, %.1f)\n",
+              gt[0], gt[1], gt[2], gt[3], gt[4], gt[5], ci, cj, X, Y, col, row, ci + 0.5, grid.ny - 1 - cj + 0.5);
+  EXPECT_DOUBLE_EQ(col, ci + 0.5);
+  EXPECT_DOUBLE_EQ(row, grid.ny - 1 - cj + 0.5);
+  EXPECT_EQ(gt[2], 0.0);
+  EXPECT_EQ(gt[4], 0.0);
+  EXPECT_LT(gt[5], 0.0);
+  const int pixel = (grid.ny - 1 - cj) * grid.nx + ci;
+  EXPECT_FLOAT_EQ(raster[static_cast<std::size_t>(pixel)], static_cast<float>(kLevel - slope(grid.centre_x(ci))));
+
+  // Every cell: the exact depth within dx/2 where the sea is at least dx deep; nodata where the ground is
+  // above the sea and inside the building.
+  double worst = 0.0;
+  std::size_t checked = 0, dry_wrong = 0, building_wrong = 0, building_cells = 0;
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < grid.nx; ++i) {
+      const float v = raster[static_cast<std::size_t>((grid.ny - 1 - j) * grid.nx + i)];
+      const double x = grid.centre_x(i), y = grid.centre_y(j);
+      const double exact = kLevel - slope(x);
+      if (sim::fields::inside_footprint(sea.building, x, y)) {
+        ++building_cells;
+        if (v != kProductNodata) ++building_wrong;
+      } else if (exact < 0) {
+        if (v != kProductNodata) ++dry_wrong;
+      } else if (exact >= kDx) {
+        ++checked;
+        worst = v == kProductNodata ? 1e9 : std::max(worst, std::abs(v - exact));
+      }
+    }
+  std::printf("[products] still sea over a slope: largest depth error %.3g m over %zu wet cells (threshold dx/2 = "
+              "%.3g m); %zu dry cells and %zu of %zu building cells not nodata (threshold 0)\n",
+              worst, checked, 0.5 * kDx, dry_wrong, building_wrong, building_cells);
+  EXPECT_GT(checked, 500u);
+  EXPECT_LE(worst, 0.5 * kDx);
+  EXPECT_EQ(dry_wrong, 0u);
+  EXPECT_GT(building_cells, 0u);
+  EXPECT_EQ(building_wrong, 0u);
+  GDALClose(ds);
+
+  // Exposure: the building stands in water 0.5 - slope(~13) deep; within one cell of its walls.
+  const std::string csv = read_text(dir / "exposure.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "id,use,depth_max_around,momentum_flux_max_around");
+  double around = 0, flux = -1;
+  ASSERT_EQ(std::sscanf(csv.c_str() + csv.find('\n') + 1, "b1,house,%lf,%lf", &around, &flux), 2) << csv;
+  EXPECT_NEAR(around, kLevel - slope(12 - kDx), 1e-6);  // the deepest cell centre within one cell: x = 11.75
+  EXPECT_EQ(flux, 0.0);
+  const std::string geojson = read_text(dir / "exposure.geojson");
+  EXPECT_NE(geojson.find("urn:ogc:def:crs:EPSG::6677"), std::string::npos);
+  EXPECT_NE(geojson.find("50012"), std::string::npos) << "footprint in CRS coordinates";
+}
+
+TEST(Products, ArrivalTimeOfAMovingFront) {
+  // Flat floor z = 0 (no ground grid), a slab 0.5 m deep whose front moves from x = 1 at 2 m/s.
+  const double dx = 0.1, c = 2.0, dt = 0.01, end = 2.0;
+  const sim::fields::MapGrid grid = sim::fields::grid_over(0, 0, 6, 0.4, 2 * dx, 3);
+  MaxFields maps(grid, 3, dx, 0.1, {}, 0.0, {});
+  int steps = static_cast<int>(std::lround(end / dt));
+  for (int n = 0; n <= steps; ++n) {
+    const double t = n * dt, front = 1.0 + c * t;
+    sim::Particles p;
+    p.dimension = 3;
+    for (int i = 0; i < 60; ++i)
+      for (int j = 0; j < 4; ++j)
+        for (int k = 0; k < 5; ++k) {
+          const double x = (i + 0.5) * dx;
+          if (x < front) p.velocity[p.add({x, (j + 0.5) * dx, (k + 0.5) * dx}, sim::Kind::Fluid)] = {c, 0, 0};
+        }
+    maps.update(p, t);
+  }
+  const auto& m = maps.state();
+  double worst = 0, worst_duration = 0;
+  for (int i = 0; i < grid.nx; ++i) {
+    const double first_column = grid.x0 + i * grid.cell + 0.5 * dx;  // the cell is wet once it passes the front
+    const double expected = std::max(0.0, (first_column - 1.0) / c);
+    const double t = m.arrival_time[static_cast<std::size_t>(i)];
+    if (expected > end) {
+      EXPECT_TRUE(std::isnan(t)) << i;
+      continue;
+    }
+    worst = std::max(worst, std::abs(t - expected));
+    worst_duration = std::max(worst_duration, std::abs(m.duration[static_cast<std::size_t>(i)] - (end - t)));
+    EXPECT_NEAR(m.depth_max[static_cast<std::size_t>(i)], 0.5, 1e-12);
+    EXPECT_EQ(m.speed_max[static_cast<std::size_t>(i)], c);
+    EXPECT_NEAR(m.momentum_flux_max[static_cast<std::size_t>(i)], 0.5 * c * c, 1e-12);
+  }
+  std::printf("[products] moving front: largest arrival time error %.3g s (threshold one update, %.3g s); "
+              "duration error %.3g s\n", worst, dt, worst_duration);
+  EXPECT_LE(worst, dt + 1e-12);
+  EXPECT_LT(worst_duration, 1e-9);
+}
+
+const char* kTinyTank3d = R"(name: tank3d
+dimension: 3
+dx: 0.05
+duration: 0.01
+outputs:
+  snapshot_interval: 0
+  checkpoint_interval: 0
+scene:
+  - type: box
+    name: tank
+    min: [0, 0, 0]
+    max: [0.5, 0.3, 0.4]
+    hollow: true
+    open_faces: [zmax]
+    children:
+      - {type: water, name: column, min: [0, 0, 0], max: [0.2, 0.3, 0.25]}
+)";
+
+TEST(Products, ProductsCommandRegeneratesIdenticalFiles) {
+  TempDir dir;
+  const auto r = run_scenario(scenarios::parse_scenario(kTinyTank3d, "tank3d.yaml", {}), quiet_options(dir.path()));
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  const std::vector<std::string> names = {"depth_max", "arrival_time", "speed_max", "momentum_flux_max", "duration"};
+  std::vector<std::string> before;
+  for (const auto& n : names)
+    for (const char* ext : {".tif", ".png"}) {
+      const fs::path f = dir / (n + ext);
+      ASSERT_TRUE(fs::exists(f)) << f;
+      before.push_back(read_text(f));
+      fs::remove(f);
+    }
+  const auto cp = sim::io::read_checkpoint_fields(dir / "checkpoint.h5");
+  ASSERT_TRUE(cp.fields.has_value());
+  const ProductInputs in = read_product_inputs(dir.path());
+  EXPECT_TRUE(in.crs_wkt.empty());
+  write_products(dir.path(), in);
+  std::size_t k = 0, same = 0;
+  for (const auto& n : names)
+    for (const char* ext : {".tif", ".png"}) {
+      const bool equal = read_text(dir / (n + ext)) == before[k++];
+      same += equal;
+      EXPECT_TRUE(equal) << n << ext;
+    }
+  std::printf("[products] inundate products: %zu of %zu files byte-identical to those of the run\n", same, k);
+  // The water column is wet from the start.
+  EXPECT_EQ(in.maps.arrival_time[static_cast<std::size_t>(1) * in.maps.grid.nx + 1], 0.0);
+
+  // No CRS: a local-frame geotransform and no projection.
+  GDALAllRegister();
+  GDALDataset* ds = static_cast<GDALDataset*>(GDALOpen((dir / "depth_max.tif").c_str(), GA_ReadOnly));
+  ASSERT_NE(ds, nullptr);
+  double gt[6];
+  ASSERT_EQ(ds->GetGeoTransform(gt), CE_None);
+  EXPECT_EQ(gt[0], in.maps.grid.x0);
+  EXPECT_EQ(gt[3], in.maps.grid.y0 + in.maps.grid.ny * in.maps.grid.cell);
+  EXPECT_STREQ(ds->GetProjectionRef(), "");
+  GDALClose(ds);
+}
+
+}  // namespace
+}  // namespace inundate::tools
