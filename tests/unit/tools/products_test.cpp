@@ -38,8 +38,8 @@ struct StillSea {
       for (int i = 0; i <= 20; ++i) height.push_back(static_cast<float>(slope(i)));
     ground = {0.0, 0.0, 1.0, 21, 11, &height};
     particles.dimension = 3;
-    for (int i = 0; i < 80; ++i)
-      for (int j = 0; j < 40; ++j)
+    for (int i = -2; i < 82; ++i)  // a little beyond the map grid on every side
+      for (int j = -2; j < 42; ++j)
         for (int k = 0; k < 12; ++k) {
           const double x = (i + 0.5) * kDx, y = (j + 0.5) * kDx, z = -2.5 + (k + 0.5) * kDx;
           if (z < slope(x) || z > kLevel) continue;
@@ -182,7 +182,9 @@ TEST(Products, ArrivalTimeOfAMovingFront) {
       continue;
     }
     worst = std::max(worst, std::abs(t - expected));
-    worst_duration = std::max(worst_duration, std::abs(m.duration[static_cast<std::size_t>(i)] - (end - t)));
+    // dt per wet update, the update of the arrival included (none at t = 0: nothing before it).
+    const double wet_time = end - t + (t > 0 ? dt : 0.0);
+    worst_duration = std::max(worst_duration, std::abs(m.duration[static_cast<std::size_t>(i)] - wet_time));
     EXPECT_NEAR(m.depth_max[static_cast<std::size_t>(i)], 0.5, 1e-12);
     EXPECT_EQ(m.speed_max[static_cast<std::size_t>(i)], c);
     EXPECT_NEAR(m.momentum_flux_max[static_cast<std::size_t>(i)], 0.5 * c * c, 1e-12);
@@ -250,6 +252,30 @@ TEST(Products, ProductsCommandRegeneratesIdenticalFiles) {
   EXPECT_EQ(gt[3], in.maps.grid.y0 + in.maps.grid.ny * in.maps.grid.cell);
   EXPECT_STREQ(ds->GetProjectionRef(), "");
   GDALClose(ds);
+}
+
+}  // namespace
+}  // namespace inundate::tools
+
+namespace inundate::tools {
+namespace {
+
+TEST(ProductsSettings, MapsDefaultsAndRangeErrors) {
+  const scenarios::Scenario s = testing::tiny_scenario();
+  EXPECT_EQ(s.outputs.maps.cell, 0.0);
+  EXPECT_EQ(s.outputs.maps.arrival_threshold, 0.1);
+  EXPECT_EQ(s.outputs.maps.interval_steps, 1);
+  EXPECT_EQ(testing::tiny_scenario({"outputs.maps.cell=0.5"}).outputs.maps.cell, 0.5);
+  for (const char* bad : {"outputs.maps.interval_steps=0", "outputs.maps.cell=-1", "outputs.maps.arrival_threshold=-0.1"}) {
+    try {
+      testing::tiny_scenario({bad});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const scenarios::ScenarioError& e) {
+      const std::string key = std::string(bad).substr(13, std::string(bad).find('=') - 13);
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NE(scenarios::to_yaml(s).find("maps:"), std::string::npos);
 }
 
 }  // namespace
