@@ -44,7 +44,8 @@ void expect_same_particles(const fs::path& a, const fs::path& b, bool same_outpu
   EXPECT_TRUE(same_bytes(p.wall_ref, q.wall_ref)) << "wall_ref";
   EXPECT_TRUE(same_bytes(p.body, q.body)) << "body";
   // The inundation maps go through the checkpoint too: those of the resume point and those of the end.
-  for (const auto* which : {&sim::io::Checkpoint::fields, &sim::io::Checkpoint::fields_end}) {
+  using Maps = std::optional<sim::fields::MaxFieldsState> sim::io::Checkpoint::*;
+  for (const Maps which : {Maps(&sim::io::Checkpoint::fields), Maps(&sim::io::Checkpoint::fields_end)}) {
     const auto& f = x.*which;
     const auto& g = y.*which;
     if (which == &sim::io::Checkpoint::fields) ASSERT_TRUE(f.has_value());
