@@ -4,7 +4,7 @@
 name: yokosuka
 dimension: 3
 dx: 2.0
-duration: 5.0
+duration: 40.0
 crs: EPSG:6677                # JGD2011 / Japan Plane Rectangular CS IX (Kanagawa)
 origin: [-8600, -82100]       # easting, northing of the local origin (m)
 solver:
@@ -38,6 +38,13 @@ scene:
     name: bay
     level: 0.0
     region: {min: [175, -200], max: [430, 200]}
+  # The tsunami, for now as a bore: a 6 m high body of water along the domain's east wall, released at t = 0,
+  # moving west at 4 m/s. (Wave-maker and inflow forcing arrive with the end-to-end issue.)
+  - type: bore
+    name: tsunami
+    level: 6.0
+    region: {min: [340, -200], max: [430, 200]}
+    velocity: [-4.0, 0, 0]
   - type: gauge
     name: museum_front
     kind: water_level
