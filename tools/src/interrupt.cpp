@@ -1,13 +1,17 @@
 #include "inundate/tools/interrupt.hpp"
 
+#include <atomic>
 #include <csignal>
+#include <mutex>
 
 namespace inundate::tools {
 namespace {
 
 // The process-level state documented in interrupt.hpp: 0 = no request, -1 = request_interrupt(),
 // otherwise the signal number.
-volatile std::sig_atomic_t g_request = 0;
+// A lock-free atomic rather than `volatile sig_atomic_t`: it is also read by the worker threads of a batch.
+std::atomic<int> g_request{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
 
 extern "C" void on_stop_signal(int sig) {
   if (g_request != 0) {  // second request: give up on the orderly stop
@@ -20,10 +24,15 @@ extern "C" void on_stop_signal(int sig) {
 
 struct sigaction g_previous_int;
 struct sigaction g_previous_term;
+// Guards alive (any thread); the handlers are installed while it is > 0. Never touched by the handler.
+std::mutex g_guard_mutex;
+int g_guards = 0;
 
 }  // namespace
 
 InterruptGuard::InterruptGuard() {
+  const std::lock_guard<std::mutex> lock(g_guard_mutex);
+  if (g_guards++ > 0) return;  // nested or concurrent: the outermost guard's handlers serve this one too
   g_request = 0;
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
@@ -37,14 +46,20 @@ InterruptGuard::InterruptGuard() {
 }
 
 InterruptGuard::~InterruptGuard() {
+  const std::lock_guard<std::mutex> lock(g_guard_mutex);
+  if (--g_guards > 0) return;
   sigaction(SIGINT, &g_previous_int, nullptr);
   sigaction(SIGTERM, &g_previous_term, nullptr);
 }
 
 bool interrupt_requested() { return g_request != 0; }
-int interrupt_signal() { return g_request > 0 ? static_cast<int>(g_request) : 0; }
+int interrupt_signal() {
+  const int r = g_request;
+  return r > 0 ? r : 0;
+}
 void request_interrupt() {
-  if (g_request == 0) g_request = -1;
+  int none = 0;
+  g_request.compare_exchange_strong(none, -1);
 }
 void clear_interrupt() { g_request = 0; }
 
