@@ -4,7 +4,7 @@ list(REMOVE_ITEM TOOLS_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 add_library(inundate_tools STATIC ${TOOLS_LIB_SOURCES})
 target_include_directories(inundate_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(inundate_tools PUBLIC inundate_geometry inundate_simulation inundate_scenarios
-  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog GDAL::GDAL)
+  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog GDAL::GDAL yaml-cpp)
 target_compile_definitions(inundate_tools PRIVATE INUNDATE_VERSION="${PROJECT_VERSION}")
 
 add_executable(inundate ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)

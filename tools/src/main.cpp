@@ -1,4 +1,5 @@
-// The `inundate` command: `inundate run SCENARIO.yaml ...`, `inundate build ...`, `inundate bench ...`.
+// The `inundate` command: `inundate run SCENARIO.yaml ...`, `inundate build ...`, `inundate batch ...`,
+// `inundate bench ...`.
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "inundate/scenarios/scenario_loader.hpp"
+#include "inundate/tools/batch.hpp"
 #include "inundate/tools/bench.hpp"
 #include "inundate/tools/build_case.hpp"
 #include "inundate/tools/run_scenario.hpp"
@@ -29,6 +31,13 @@ struct RunArguments {
   std::vector<std::string> sets;
   bool resume = false;
   int threads = 0;
+};
+
+struct BatchArguments {
+  std::string batch;
+  std::string out;
+  int jobs = 1;
+  int threads_per_job = 0;
 };
 
 struct BuildArguments {
@@ -92,6 +101,27 @@ int run_command(const RunArguments& args) {
   return result.exit_code;
 }
 
+int batch_command(const BatchArguments& args) {
+  tools::BatchSpec spec;
+  try {
+    spec = tools::load_batch(args.batch);
+  } catch (const tools::BatchError& e) {
+    print_error(e.what());
+    return tools::kExitError;
+  }
+  tools::BatchOptions options;
+  options.out_dir = args.out.empty() ? fs::path("out") / fs::path(args.batch).stem() : fs::path(args.out);
+  options.jobs = args.jobs;
+  options.threads_per_job = args.threads_per_job;
+  options.log = [](std::string line) {
+    if (line.rfind("warning: ", 0) == 0) spdlog::warn(line.substr(9)); else spdlog::info(line);
+  };
+  const tools::BatchResult result = tools::run_batch(spec, options);
+  if (result.exit_code == tools::kExitError) print_error(result.message);
+  std::printf("outputs: %s (batch_summary.csv)\n", options.out_dir.string().c_str());
+  return result.exit_code;
+}
+
 int run_main(int argc, char** argv) {
   CLI::App app{"inundate: urban tsunami inundation with incompressible SPH (ISPH)", "inundate"};
   app.set_version_flag("--version", "inundate " INUNDATE_VERSION, "print the version and exit");
@@ -132,6 +162,28 @@ int run_main(int argc, char** argv) {
       ->allow_extra_args(false);
   build->add_flag("--force", build_args.force, "build even when the particle estimate exceeds particle_limit");
 
+  BatchArguments batch_args;
+  CLI::App* batch = app.add_subcommand("batch", "run a sweep of a scenario's values (see scenarios/BATCH_FORMAT.md)");
+  batch->footer(
+      "Outputs in DIR: a folder per case (the outputs of `inundate run` and case.json), batch_summary.csv\n"
+      "(a row per case), ensemble/ (depth_max_max.tif, depth_max_mean.tif, exceed_<level>m.tif) when the cases\n"
+      "write depth_max.tif. Run the same command again to continue: completed cases are skipped, interrupted\n"
+      "ones resumed from their checkpoint.\n"
+      "Exit codes: 0 every case completed, 2 bad batch file (nothing runs) or io error, 3 some case did not\n"
+      "complete, 130 interrupted by SIGINT/SIGTERM.");
+  batch->add_option("batch", batch_args.batch, "batch file (YAML, see scenarios/BATCH_FORMAT.md)")
+      ->required()
+      ->type_name("BATCH.yaml");
+  batch->add_option("--out", batch_args.out, "output directory (default: out/<batch file name without .yaml>)")
+      ->type_name("DIR");
+  batch->add_option("--jobs", batch_args.jobs, "cases run at the same time (default: 1)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("N");
+  batch->add_option("--threads-per-job", batch_args.threads_per_job,
+                    "OpenMP threads of each case (default: all cores / jobs, at least 1)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("M");
+
   tools::BenchOptions bench_args;
   CLI::App* bench = app.add_subcommand("bench", "time solver steps on generated cases");
   bench->add_option("--particles", bench_args.particles, "particle counts (default: 100000 1000000)")
@@ -161,6 +213,7 @@ int run_main(int argc, char** argv) {
 
   if (run->parsed()) return run_command(run_args);
   if (build->parsed()) return build_command(build_args);
+  if (batch->parsed()) return batch_command(batch_args);
   if (bench->parsed()) return tools::run_bench(bench_args);
   return 2;
 }
