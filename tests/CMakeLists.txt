@@ -52,3 +52,7 @@ target_link_libraries(validation_report PRIVATE inundate_tools)
 if(TARGET unit_geometry)
   target_link_libraries(unit_geometry PRIVATE GDAL::GDAL)
 endif()
+# The batch tests write synthetic depth_max.tif files and read the ensemble products back.
+if(TARGET unit_tools)
+  target_link_libraries(unit_tools PRIVATE GDAL::GDAL nlohmann_json::nlohmann_json)
+endif()

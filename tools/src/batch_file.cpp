@@ -332,9 +332,19 @@ class Parser {
 
 }  // namespace
 
+// yaml-cpp conversions (a map key that is itself a map, ...) throw their own exceptions: as BatchError.
+BatchSpec parse_with(Parser& parser, const std::string& text, const std::string& file_name) {
+  try {
+    return parser.parse(text);
+  } catch (const YAML::Exception& e) {
+    throw BatchError(file_name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": " + e.msg);
+  }
+}
+
 BatchSpec parse_batch(const std::string& yaml_text, const std::string& file_name, const fs::path& base_dir) {
   Parser parser(file_name, base_dir);
-  return parser.parse(yaml_text);
+  return parse_with(parser, yaml_text, file_name);
 }
 
 BatchSpec load_batch(const fs::path& file) {
@@ -343,7 +353,7 @@ BatchSpec load_batch(const fs::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   Parser parser(file.string(), file.parent_path());
-  BatchSpec spec = parser.parse(text.str());
+  BatchSpec spec = parse_with(parser, text.str(), file.string());
   spec.file = file;
   if (!fs::is_regular_file(spec.scenario_file))
     throw BatchError(file.string() + ": scenario: " + spec.scenario_file.string() + " is not a file");
