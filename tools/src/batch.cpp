@@ -294,7 +294,7 @@ std::string batch_summary_csv(const BatchSpec& spec, const std::vector<CaseOutco
     for (const auto& v : spec.cases[i].values) out << "," << csv_field(v);
     out << "," << o.status << "," << (ran ? std::to_string(o.exit_code) : "") << ","
         << (ran ? number(o.wall_time, "%.3f") : "") << "," << (ran ? std::to_string(o.steps) : "") << ","
-        << (ran ? number(o.simulated_time, "%.17g") : "") << ",";
+        << (ran ? number(o.simulated_time, "%.12g") : "") << ",";
     if (o.depth) out << number(o.depth->max) << "," << number(o.depth->mean) << "," << o.depth->wet_cells;
     else out << ",,";
     out << "," << o.session << "," << csv_field(o.message) << "\n";
