@@ -4,7 +4,7 @@
 name: yokosuka
 dimension: 3
 dx: 2.0
-duration: 40.0
+duration: 25.0
 crs: EPSG:6677                # JGD2011 / Japan Plane Rectangular CS IX (Kanagawa)
 origin: [-8600, -82100]       # easting, northing of the local origin (m)
 solver:
