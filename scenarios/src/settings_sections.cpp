@@ -348,6 +348,7 @@ const Section<OutputSettings>& outputs_section() {
                         number_field("gauge_interval", &O::gauge_interval, Range::non_negative()),
                         gauges_field(),
                         section_field("maps", &O::maps, maps_section()),
+                        bool_field("surface_meshes", &O::surface_meshes),
                     });
   return section;
 }

@@ -13,7 +13,9 @@
 #include <utility>
 
 #include "inundate/geometry/seed_particles.hpp"
+#include "inundate/geometry/surface_mesh.hpp"
 #include "inundate/tools/build_case.hpp"
+#include "mesh_files.hpp"
 #include "inundate/scenarios/scenario_loader.hpp"
 #include "inundate/simulation/gauges.hpp"
 #include "inundate/simulation/io/checkpoint.hpp"
@@ -247,6 +249,9 @@ void Run::start_fresh() {
   outputs_started_ = true;
   ScopedTimer timer(state_.stats.times.output);
   write_file_atomically(paths_.resolved, scenarios::to_yaml(scenario_));
+  if (scenario_.outputs.surface_meshes && scenario_.dimension == 3 && (!seed_.ground.empty() || !seed_.buildings.empty()))
+    write_mesh_files(paths_.dir / "context", geometry::context_mesh(seed_.ground, seed_.buildings), seed_.crs_wkt,
+                     seed_.origin);
   snapshots_.emplace(paths_.run_h5, 0);
   write_snapshot();
   gauges_ = GaugeLog::create(paths_.gauges, gauge_names_);
@@ -320,6 +325,9 @@ void Run::start_resumed() {
     outputs_started_ = true;
     snapshots_.emplace(paths_.run_h5, state_.snapshot_count);
     write_file_atomically(paths_.resolved, scenarios::to_yaml(scenario_));
+  if (scenario_.outputs.surface_meshes && scenario_.dimension == 3 && (!seed_.ground.empty() || !seed_.buildings.empty()))
+    write_mesh_files(paths_.dir / "context", geometry::context_mesh(seed_.ground, seed_.buildings), seed_.crs_wkt,
+                     seed_.origin);
   }
   if (!snapshots_->snapshots().empty() && snapshots_->snapshots().back().index == state_.snapshot_count - 1)
     last_snapshot_time_ = snapshots_->snapshots().back().time;
@@ -417,6 +425,12 @@ void Run::record_step(const sim::StepReport& report, double dt, bool shortened) 
 }
 
 void Run::write_snapshot() {
+  if (scenario_.outputs.surface_meshes && scenario_.dimension == 3) {
+    char name[32];
+    std::snprintf(name, sizeof name, "surface_%06lld", static_cast<long long>(state_.snapshot_count));
+    write_mesh_files(paths_.dir / "surface" / name, geometry::fluid_surface(particles_, scenario_.dx), seed_.crs_wkt,
+                     seed_.origin);
+  }
   snapshots_->write(particles_, state_.time, state_.snapshot_count);
   ++state_.snapshot_count;
   last_snapshot_time_ = state_.time;

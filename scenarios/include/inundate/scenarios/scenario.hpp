@@ -211,6 +211,7 @@ struct MapSettings {
 
 struct OutputSettings {
   double snapshot_interval = 0.05;  // s of simulated time; 0 = none but the last
+  bool surface_meshes = false;      // 3D: a free-surface mesh (PLY + OBJ) at every snapshot
   int checkpoint_interval = 200;    // steps; 0 = none
   std::vector<GaugeSpec> gauges;
   double gauge_interval = 0.0;      // s; 0 = every step
