@@ -4,7 +4,7 @@
 name: yokosuka
 dimension: 3
 dx: 2.0
-duration: 25.0
+duration: 5.0
 crs: EPSG:6677                # JGD2011 / Japan Plane Rectangular CS IX (Kanagawa)
 origin: [-8600, -82100]       # easting, northing of the local origin (m)
 solver:
@@ -12,6 +12,7 @@ solver:
   dt_max: 0.1               # the CFL limit decides (the default 0.01 s is for laboratory scales)
 outputs:
   snapshot_interval: 1.0
+  surface_meshes: true
   checkpoint_interval: 100
 scene:
   - type: domain
