@@ -31,16 +31,6 @@ struct Scene {
   std::vector<const sc::Region*> clips;  // of the node being collected and its ancestors
 };
 
-std::string format_metres(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g m", v);
-  return text;
-}
-
-std::string node_label(const sc::SceneNode& n) {
-  return (n.name.empty() ? std::string("(unnamed)") : "'" + n.name + "'") + " (line " +
-         std::to_string(n.source_line) + ")";
-}
 
 void collect(const sc::SceneNode& node, const Affine& parent, const sc::Scenario& s, double thickness, Scene& out) {
   const Affine frame = parent.then(from_transform(node.transform));

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -18,6 +19,19 @@ namespace inundate::geometry {
 
 using sim::Vec3;
 namespace sc = scenarios;
+
+// "'name' (line 12)": how messages name a scene node.
+inline std::string node_label(const sc::SceneNode& n) {
+  return (n.name.empty() ? std::string("(unnamed)") : "'" + n.name + "'") + " (line " +
+         std::to_string(n.source_line) + ")";
+}
+
+// "2.5 m"
+inline std::string format_metres(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g m", v);
+  return text;
+}
 
 inline Vec3 to_vec(const sc::Vec& v) { return {v[0], v[1], v[2]}; }
 

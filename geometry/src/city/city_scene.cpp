@@ -16,16 +16,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string metres(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g m", v);
-  return text;
-}
-
-std::string label(const sc::SceneNode& node) {
-  return (node.name.empty() ? std::string("(unnamed)") : "'" + node.name + "'") + " (line " +
-         std::to_string(node.source_line) + ")";
-}
+std::string label(const sc::SceneNode& node) { return node_label(node); }
 
 bool has_rotation(const Affine& frame) {
   const std::array<double, 9> identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
@@ -331,7 +322,7 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
       }
       if (plinths > 0) {
         warn("buildings " + label(node) + ": " + std::to_string(plinths) + " solid(s) stand above the terrain (by up "
-             "to " + metres(largest_gap) + "); their walls were extended down into the ground");
+             "to " + format_metres(largest_gap) + "); their walls were extended down into the ground");
       }
       if (kept == 0) {
         throw std::runtime_error("buildings " + label(node) + ": no usable building in " + file + " (" +
