@@ -166,6 +166,15 @@ TEST(BatchFile, TheBundledDamBreakBatchLoads) {
   EXPECT_EQ(spec.cases[3].scenario.solver.cfl, 0.2);
 }
 
+TEST(BatchFile, TheBundledYokosukaBatchLoads) {
+  const BatchSpec spec = load_batch(fs::path(INUNDATE_SOURCE_DIR) / "scenarios/yokosuka/batch.yaml");
+  ASSERT_EQ(spec.cases.size(), 6u);  // three bore heights × two tide levels
+  EXPECT_EQ(spec.cases[0].scenario.dx, 2.0);
+  EXPECT_EQ(spec.cases[5].scenario.duration, 2.0);
+  EXPECT_EQ(spec.cases[5].scenario.scene.size(), spec.cases[0].scenario.scene.size());
+  EXPECT_FALSE(spec.cases[5].scenario.outputs.surface_meshes);
+}
+
 TEST(Interrupt, InnerGuardsShareTheOuterRequest) {
   InterruptGuard outer;
   request_interrupt();
