@@ -16,8 +16,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string label(const sc::SceneNode& node) { return node_label(node); }
-
 bool has_rotation(const Affine& frame) {
   const std::array<double, 9> identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
   for (int i = 0; i < 9; ++i)
@@ -121,26 +119,6 @@ void transform_mesh(TriangleMesh& mesh, const Affine& frame) {
   }
 }
 
-// The ground of an analytic terrain on the grid over `area`.
-HeightGrid analytic_grid(const sc::TerrainNode& t, const Rect& area, double cell) {
-  HeightGrid g;
-  g.cell = cell;
-  g.x0 = area.xmin + 0.5 * cell;
-  g.y0 = area.ymin + 0.5 * cell;
-  g.nx = std::max(2, static_cast<int>(std::ceil((area.xmax - area.xmin) / cell)));
-  g.ny = std::max(2, static_cast<int>(std::ceil((area.ymax - area.ymin) / cell)));
-  g.z.resize(static_cast<std::size_t>(g.nx) * g.ny);
-  const bool slope = t.source == sc::TerrainSource::Slope;
-  for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) {
-      const double x = g.x0 + i * cell, y = g.y0 + j * cell;
-      double z = t.elevation + t.vertical_offset;
-      if (slope) z += t.gradient[0] * (x - t.at[0]) + t.gradient[1] * (y - t.at[1]);
-      g.z[static_cast<std::size_t>(j) * g.nx + i] = static_cast<float>(z);
-    }
-  return g;
-}
-
 bool clipped_out(const std::vector<const sc::Region*>& clips, double x, double y) {
   for (const sc::Region* clip : clips)
     if (!region_contains(*clip, x, y)) return true;
@@ -184,7 +162,7 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
     scene.info.origin = scenario.origin;
   }
   auto need_frame = [&](const sc::SceneNode& node) -> const LocalFrame& {
-    if (!frame) throw std::runtime_error("node " + label(node) + " needs the scenario's crs (set crs: at the top level)");
+    if (!frame) throw std::runtime_error("node " + node_label(node) + " needs the scenario's crs (set crs: at the top level)");
     return *frame;
   };
 
@@ -192,7 +170,7 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
   for (const PlacedNode& placed : nodes) {
     if (placed.node->type != sc::NodeType::Domain) continue;
     if (has_rotation(placed.frame)) {
-      throw std::runtime_error("domain " + label(*placed.node) + " is rotated; the domain box must stay axis-aligned");
+      throw std::runtime_error("domain " + node_label(*placed.node) + " is rotated; the domain box must stay axis-aligned");
     }
     scene.has_domain = true;
     scene.domain_lo = placed.frame.apply(to_vec(placed.node->domain.min));
@@ -224,8 +202,8 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
   for (const PlacedNode& placed : nodes) {
     const sc::SceneNode& node = *placed.node;
     if (node.type != sc::NodeType::Terrain) continue;
-    if (has_terrain) throw std::runtime_error("terrain " + label(node) + ": a scene takes one terrain node");
-    if (!scene.has_domain) throw std::runtime_error("terrain " + label(node) + " needs a domain node");
+    if (has_terrain) throw std::runtime_error("terrain " + node_label(node) + ": a scene takes one terrain node");
+    if (!scene.has_domain) throw std::runtime_error("terrain " + node_label(node) + " needs a domain node");
     has_terrain = true;
     const sc::TerrainNode& t = node.terrain;
     if (t.source == sc::TerrainSource::Raster) {
@@ -233,7 +211,7 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
       scene.info.input_files.push_back(file);
       terrain = terrain_grid(t, file, need_frame(node), area, dx, warn);
     } else {
-      terrain = analytic_grid(t, area, dx);
+      terrain = analytic_terrain_grid(t, area, dx);
     }
     if (dim == 3) {
       terrain.x0 += placed.frame.t.x;
@@ -263,14 +241,14 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
   for (const PlacedNode& placed : nodes) {
     const sc::SceneNode& node = *placed.node;
     if (node.type == sc::NodeType::Buildings) {
-      if (!scene.has_domain) throw std::runtime_error("buildings " + label(node) + " need a domain node");
+      if (!scene.has_domain) throw std::runtime_error("buildings " + node_label(node) + " need a domain node");
       const std::string file = sc::resolve_path(scenario, node.buildings.file);
       scene.info.input_files.push_back(file);
       Rect read_area = area;
       for (const sc::Region* clip : placed.clips) read_area = intersect(read_area, region_rect(*clip));
       if (!overlaps(read_area, area)) continue;
       BuildingsResult result = read_buildings(node.buildings, file, need_frame(node), read_area, ground_at, warn);
-      std::size_t kept = 0, plinths = 0;
+      std::size_t kept = 0, lifted = 0;
       double largest_gap = 0.0;
       for (Building& b : result.buildings) {
         if (dim == 3) {
@@ -292,9 +270,6 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
         record.ground = b.ground;
         record.roof = b.roof;
         scene.info.buildings.push_back(std::move(record));
-        // A solid that floats above the ground (its own base above this terrain, e.g. an analytic slope
-        // under PLATEAU solids) gets a plinth: its footprint extruded from under the ground to its base, so no
-        // water passes under it.
         // Each solid is voxelised on its own and the level sets are united by min(φ): exact outside, but inside
         // only where the part's own surface is the union's. A floor on the ground would read as a surface from
         // inside, so every building's lowest vertices are sunk a layer thickness below the lowest ground under
@@ -311,7 +286,7 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
           for (const auto& v : b.solid.vertices) base = std::min(base, v[2]);
           if (lowest < b.ground - 0.25 * dx) {
             largest_gap = std::max(largest_gap, b.ground - lowest);
-            ++plinths;
+            ++lifted;
           }
           const double tolerance = 1e-6 * std::max(1.0, std::abs(base));
           for (auto& v : b.solid.vertices)
@@ -320,12 +295,12 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
         for (TriangleMesh& shell : shells_of(b.solid)) meshes.push_back(std::move(shell));
         ++kept;
       }
-      if (plinths > 0) {
-        warn("buildings " + label(node) + ": " + std::to_string(plinths) + " solid(s) stand above the terrain (by up "
+      if (lifted > 0) {
+        warn("buildings " + node_label(node) + ": " + std::to_string(lifted) + " solid(s) stand above the terrain (by up "
              "to " + format_metres(largest_gap) + "); their walls were extended down into the ground");
       }
       if (kept == 0) {
-        throw std::runtime_error("buildings " + label(node) + ": no usable building in " + file + " (" +
+        throw std::runtime_error("buildings " + node_label(node) + ": no usable building in " + file + " (" +
                                  std::to_string(result.read) + " read, " + std::to_string(result.filtered) +
                                  " outside the domain or filtered out, " + std::to_string(result.skipped) +
                                  " skipped; see the warnings above)");
@@ -435,11 +410,11 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
         box->hi = to_vec(d.max);
         box->dim = dim;
         box->frame = placed.frame;
-        box->name = "debris " + label(node);
+        box->name = "debris " + node_label(node);
         box->body = id;
         scene.bodies.push_back(std::move(box));
       } else {
-        if (dim == 2) throw std::runtime_error("debris " + label(node) + ": mesh bodies are 3D only; use shape: box");
+        if (dim == 2) throw std::runtime_error("debris " + node_label(node) + ": mesh bodies are 3D only; use shape: box");
         const std::string file = sc::resolve_path(scenario, d.file);
         scene.info.input_files.push_back(file);
         TriangleMesh mesh = read_mesh(file, 1.0, true, warn);
@@ -447,22 +422,22 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
         LevelSet set({&mesh}, dx, 2, 3);
         Vec3 lo, hi;
         if (!set.interior_bounds(lo, hi)) {
-          throw std::runtime_error("debris " + label(node) + ": the mesh " + file + " is thinner than dx");
+          throw std::runtime_error("debris " + node_label(node) + ": the mesh " + file + " is thinner than dx");
         }
         auto solid = std::make_unique<LevelSetSolid>(std::move(set), dim, std::nullopt, lo, hi);
-        solid->name = "debris " + label(node);
+        solid->name = "debris " + node_label(node);
         solid->surface_tolerance = 1e-4 * dx;
         solid->body = id;
         scene.bodies.push_back(std::move(solid));
       }
     } else if (node.type == sc::NodeType::Sea || node.type == sc::NodeType::Bore) {
       const bool bore = node.type == sc::NodeType::Bore;
-      if (!scene.has_domain) throw std::runtime_error((bore ? "bore " : "sea ") + label(node) + " needs a domain node");
+      if (!scene.has_domain) throw std::runtime_error((bore ? "bore " : "sea ") + node_label(node) + " needs a domain node");
       SeaRegion sea;
       sea.level = node.sea.level + placed.frame.t[vertical];
       sea.region = &node.sea.region;
       sea.velocity = placed.frame.rotate(to_vec(node.sea.velocity));
-      sea.name = (bore ? "bore " : "sea ") + label(node);
+      sea.name = (bore ? "bore " : "sea ") + node_label(node);
       // Bores first: a lattice point takes the first water body whose region and level hold it.
       if (bore) {
         scene.seas.insert(scene.seas.begin() + static_cast<std::ptrdiff_t>(bores_seen++), sea);
@@ -486,7 +461,7 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
         if (dim == 3) {
           local = {xy[0], xy[1], z};
         } else {
-          if (!scene.section) throw std::runtime_error("gauge " + label(node) + " in 2D needs the scenario's section");
+          if (!scene.section) throw std::runtime_error("gauge " + node_label(node) + " in 2D needs the scenario's section");
           const auto& s = *scene.section;
           const double ex = s.to[0] - s.from[0], ey = s.to[1] - s.from[1], length = std::hypot(ex, ey);
           local = {((xy[0] - s.from[0]) * ex + (xy[1] - s.from[1]) * ey) / length, z, 0};

@@ -34,31 +34,37 @@ struct LevelSetSolid final : Solid {
     double depth;
     Vec3 normal;
   };
+  // The seeder asks for the depth and then the normal of the same point: the last answer is kept.
   std::optional<Junction> junction(const Vec3& x) const {
+    if (cached_ && cached_x_.x == x.x && cached_x_.y == x.y && cached_x_.z == x.z) return cached_junction_;
+    cached_junction_ = search_junction(x);
+    cached_x_ = x;
+    cached_ = true;
+    return cached_junction_;
+  }
+  std::optional<Junction> search_junction(const Vec3& x) const {
     // Junctions: x is near (within one spacing of) the surfaces of two parts, e.g. inside a building whose wall
     // touches the next building or stands in the ground.
     if (lattice_dx <= 0 || set_.parts_below(to_3d(x), lattice_dx, 2) < 2) return std::nullopt;
     const int reach = static_cast<int>(std::ceil(search_radius / lattice_dx)) + 1;
     double best = std::numeric_limits<double>::max();
     Vec3 best_y = x;
-    double best_phi = 0;
     for (int k = dimension_ == 3 ? -reach : 0; k <= (dimension_ == 3 ? reach : 0); ++k)
       for (int j = -reach; j <= reach; ++j)
         for (int i = -reach; i <= reach; ++i) {
           const Vec3 offset{i * lattice_dx, j * lattice_dx, k * lattice_dx};
           const double length = sim::norm(offset);
-          if (length > search_radius + lattice_dx || length - 0.0 >= best + search_radius) continue;
+          if (length > search_radius + lattice_dx || length >= best + search_radius) continue;
           const Vec3 y = x + offset;
           const double phi = distance(y);
           if (phi < -surface_tolerance) continue;
           const double bound = length - std::max(phi, 0.0);
-          if (bound < best) { best = bound; best_y = y; best_phi = std::max(phi, 0.0); }
+          if (bound < best) { best = bound; best_y = y; }
         }
     if (best == std::numeric_limits<double>::max()) return Junction{search_radius + lattice_dx, {}};
     // The normal points at that y: exact for faces along the lattice axes, within the lattice's angular
     // resolution (about Δx / thickness) otherwise. (∇φ at y is no better: at the foot of a wall, y is as near
     // the ground as the wall.)
-    (void)best_phi;
     Vec3 n = best_y - x;
     const double nn = sim::norm(n);
     return Junction{best, nn > 0 ? n / nn : n};
@@ -98,6 +104,9 @@ struct LevelSetSolid final : Solid {
   std::optional<sc::VerticalSection> section_;
   std::array<double, 2> direction_{1, 0};
   Vec3 lo_, hi_;
+  mutable bool cached_ = false;
+  mutable Vec3 cached_x_;
+  mutable std::optional<Junction> cached_junction_;
 };
 
 }  // namespace inundate::geometry

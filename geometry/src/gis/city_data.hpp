@@ -75,6 +75,10 @@ struct HeightGrid {
 HeightGrid terrain_grid(const scenarios::TerrainNode& node, const std::string& file, const LocalFrame& frame,
                         const Rect& area, double cell, const Warn& warn);
 
+// A plane or slope terrain evaluated at the cell centres of the grid over `area` (what terrain_grid does for
+// them; no CRS needed).
+HeightGrid analytic_terrain_grid(const scenarios::TerrainNode& node, const Rect& area, double cell);
+
 // A closed, outward-oriented triangle mesh in the local frame.
 struct TriangleMesh {
   std::vector<std::array<double, 3>> vertices;

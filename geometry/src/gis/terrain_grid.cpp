@@ -67,7 +67,9 @@ std::optional<Rect> local_extent(const double gt[6], int w, int h, const gis::To
   return r;
 }
 
-HeightGrid analytic_grid(const scenarios::TerrainNode& node, const Rect& area, double cell) {
+}  // namespace
+
+HeightGrid analytic_terrain_grid(const scenarios::TerrainNode& node, const Rect& area, double cell) {
   HeightGrid g = empty_grid(area, cell);
   const bool slope = node.source == scenarios::TerrainSource::Slope;
   for (int j = 0; j < g.ny; ++j)
@@ -80,14 +82,13 @@ HeightGrid analytic_grid(const scenarios::TerrainNode& node, const Rect& area, d
   return g;
 }
 
-}  // namespace
 
 HeightGrid terrain_grid(const scenarios::TerrainNode& node, const std::string& file, const LocalFrame& frame,
                         const Rect& area, double cell, const Warn& warn) {
   if (!(cell > 0)) throw CityDataError(file + ": terrain cell size must be positive");
   if (!(area.xmax > area.xmin && area.ymax > area.ymin))
     throw CityDataError(file + ": terrain area " + rect_text(area) + " is empty");
-  if (node.source != scenarios::TerrainSource::Raster) return analytic_grid(node, area, cell);
+  if (node.source != scenarios::TerrainSource::Raster) return analytic_terrain_grid(node, area, cell);
 
   gis::ensure_gdal_registered();
   CPLErrorReset();
