@@ -92,6 +92,9 @@ void collect(const sc::SceneNode& node, const Affine& parent, const sc::Scenario
     case sc::NodeType::Gauge:
       out.city.push_back({&node, frame, out.clips});
       break;
+    case sc::NodeType::Inflow:   // open boundaries: buffers made by the run (simulation/forcing/open_boundary.hpp)
+    case sc::NodeType::Outflow:
+      break;
   }
   for (const auto& child : node.children) collect(child, frame, s, thickness, out);
   if (node.type == sc::NodeType::Clip) out.clips.pop_back();

@@ -6,6 +6,7 @@
 
 #include "fields.hpp"
 #include "settings_sections.hpp"
+#include "open_boundary_nodes.hpp"
 #include "wave_maker_node.hpp"
 
 namespace inundate::scenarios {
@@ -655,6 +656,8 @@ const std::vector<NodeTypeEntry>& node_types() {
       gauge_entry(),
       part_entry("clip", NodeType::Clip, &SceneNode::clip, clip_section()),
       wave_maker_entry(),
+      inflow_entry(),
+      outflow_entry(),
   };
   return table;
 }

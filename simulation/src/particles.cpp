@@ -10,11 +10,12 @@ std::string_view kind_name(Kind k) {
     case Kind::Wall: return "wall";
     case Kind::Dummy: return "dummy";
     case Kind::Body: return "body";
+    case Kind::Open: return "open";
   }
   return "unknown";
 }
 
-std::string_view kind_names_csv() { return "fluid,wall,dummy,body"; }
+std::string_view kind_names_csv() { return "fluid,wall,dummy,body,open"; }
 
 void Particles::resize(std::size_t n) {
   position.resize(n);
@@ -81,6 +82,29 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
     ref[i] = old < 0 ? -1 : new_index[static_cast<std::size_t>(old)];
   }
   wall_ref.swap(ref);
+}
+
+void Particles::remove(const std::vector<std::uint8_t>& drop) {
+  const std::size_t n = size();
+  std::vector<std::int32_t> new_index(n, -1);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!drop[i]) new_index[i] = static_cast<std::int32_t>(kept++);
+  if (kept == n) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t k = new_index[i];
+    if (k < 0) continue;
+    const auto o = static_cast<std::size_t>(k);
+    position[o] = position[i];
+    velocity[o] = velocity[i];
+    pressure[o] = pressure[i];
+    kind[o] = kind[i];
+    id[o] = id[i];
+    normal[o] = normal[i];
+    body[o] = body[i];
+    wall_ref[o] = wall_ref[i] < 0 ? -1 : new_index[static_cast<std::size_t>(wall_ref[i])];
+  }
+  resize(kept);
 }
 
 }  // namespace inundate::sim

@@ -185,6 +185,10 @@ void ProgressReporter::print_summary(const RunSummary& s) {
   } else {
     info("  no step was taken");
   }
+  if (s.open_faces > 0)
+    info(printf_string("  open boundaries (%d face%s): %lld particles entered, %lld left; %lld in the buffers now",
+                       s.open_faces, s.open_faces == 1 ? "" : "s", static_cast<long long>(s.open_inserted),
+                       static_cast<long long>(s.open_removed), static_cast<long long>(s.open)));
   if (!s.failure_particles_file.empty())
     info(printf_string("  failure: %lld offending particles in %s, last good state in %s",
                        static_cast<long long>(s.offending_particles), s.failure_particles_file.c_str(),

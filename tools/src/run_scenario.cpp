@@ -28,6 +28,7 @@
 #include "inundate/simulation/neighbours.hpp"
 #include "inundate/tools/gauge_log.hpp"
 #include "inundate/tools/interrupt.hpp"
+#include "inundate/tools/open_boundaries.hpp"
 #include "inundate/tools/products.hpp"
 #include "inundate/tools/scenario_hash.hpp"
 #include "inundate/tools/solver_setup.hpp"
@@ -151,6 +152,8 @@ class Run {
   sim::RunState state_;
   std::unique_ptr<sim::IsphSolver> solver_;
   std::vector<sim::forcing::Piston> pistons_;  // wave makers: moved by the run loop, a function of time
+  sim::forcing::OpenBoundaries open_;          // inflow/outflow faces (none: empty)
+  std::vector<double> resume_open_;            // their state at resume_point_
   std::unique_ptr<sim::GaugeSampler> sampler_;
   std::vector<std::string> gauge_names_;
   std::string pressure_solver_name_;
@@ -261,6 +264,7 @@ void Run::seed_and_build_solver() {
   gauge_names_ = sampler_->column_names(scenario_.dimension);
   // From the seeded (unmoved) particles, also when resuming: the plate's rest positions come from here.
   pistons_ = make_pistons(scenario_, seed_, [this](const std::string& line) { progress_.info(line); });
+  open_ = make_open_boundaries(scenario_, seed_, [this](const std::string& line) { progress_.info(line); });
   // Bodies from the freshly seeded case (also on resume: their body-frame particle positions are those of
   // the case, so a resumed run moves them bitwise as the uninterrupted one).
   debris_ = make_debris_setup(scenario_, particles_);
@@ -321,6 +325,7 @@ void Run::start_fresh() {
   }
   state_ = sim::RunState{};
   for (const sim::forcing::Piston& piston : pistons_) piston.place(particles_, state_.time);
+  if (!open_.empty()) open_.attach(particles_, state_.time);
   const double si = scenario_.outputs.snapshot_interval;
   state_.next_snapshot_time = si > 0.0 ? si : kInf;
   maps_ = make_max_fields(scenario_, seed_);
@@ -368,13 +373,25 @@ void Run::start_resumed() {
                              ": the physics changed (on --resume only the duration and outputs may change); "
                              "run without --resume to start afresh");
   seed_and_build_solver();
-  if (checkpoint_.particles.size() != particles_.size() || checkpoint_.particles.dimension != scenario_.dimension)
+  // With open boundaries the particle count changes as water enters and leaves.
+  if ((open_.empty() && checkpoint_.particles.size() != particles_.size()) ||
+      checkpoint_.particles.dimension != scenario_.dimension)
     throw std::runtime_error("cannot resume from " + paths_.checkpoint.string() + ": it holds " +
                              std::to_string(checkpoint_.particles.size()) + " particles in " +
                              std::to_string(checkpoint_.particles.dimension) + "D, the scenario seeds " +
                              std::to_string(particles_.size()) + " in " + std::to_string(scenario_.dimension) + "D");
   particles_ = std::move(checkpoint_.particles);
   state_ = checkpoint_.state;
+  if (!open_.empty()) {
+    if (!checkpoint_.open_boundaries)
+      throw std::runtime_error("cannot resume from " + paths_.checkpoint.string() +
+                               ": it holds no open-boundary state (/open_boundaries)");
+    try {
+      open_.restore(*checkpoint_.open_boundaries);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("cannot resume from " + paths_.checkpoint.string() + ": " + e.what());
+    }
+  }
   if (!debris_.empty()) {
     if (!checkpoint_.bodies)
       throw std::runtime_error("cannot resume from " + paths_.checkpoint.string() + ": it holds no body state (/bodies)");
@@ -473,12 +490,15 @@ Status Run::advance() {
       resume_point_.emplace(particles_, state_);
       resume_maps_ = maps_.state();
       if (!debris_.empty()) resume_bodies_ = body_checkpoint(debris_);
+      resume_open_ = open_.state();
     }
 
     // Wave makers: the plate at X(tⁿ) moving at the step's mean velocity (forcing/piston.hpp), so that the
     // PPE's wall condition sees the plate's motion over this step.
     for (const sim::forcing::Piston& piston : pistons_) piston.move_for_step(particles_, state_.time, dt);
+    if (!open_.empty()) open_.prepare_step(particles_, state_.time, dt);
     const sim::StepReport report = take_step(dt);
+    if (!open_.empty()) open_.finish_step(particles_, state_.time, dt);
     const double previous_time = state_.time;
     state_.time = last ? duration : state_.time + dt;
     for (const sim::forcing::Piston& piston : pistons_) piston.place(particles_, state_.time);
@@ -555,7 +575,7 @@ void Run::finish_completed() {
   if (resume_point_)
     sim::io::write_checkpoint(paths_.checkpoint, resume_point_->first, resume_point_->second, hash_,
                               resume_maps_ ? &*resume_maps_ : nullptr, &maps_.state(),
-                              resume_bodies_ ? &*resume_bodies_ : nullptr);
+                              resume_bodies_ ? &*resume_bodies_ : nullptr, open_.empty() ? nullptr : &resume_open_);
   else
     checkpoint_now(paths_.checkpoint);
   write_run_products();
@@ -564,7 +584,9 @@ void Run::finish_completed() {
 void Run::checkpoint_now(const fs::path& path) {
   std::optional<sim::io::BodiesCheckpoint> bodies;
   if (!debris_.empty()) bodies = body_checkpoint(debris_);
-  sim::io::write_checkpoint(path, particles_, state_, hash_, &maps_.state(), nullptr, bodies ? &*bodies : nullptr);
+  const std::vector<double> open = open_.state();
+  sim::io::write_checkpoint(path, particles_, state_, hash_, &maps_.state(), nullptr, bodies ? &*bodies : nullptr,
+                            open_.empty() ? nullptr : &open);
 }
 
 void Run::update_maps() {
@@ -663,6 +685,10 @@ void Run::fill_summary(Status status, const std::string& message) {
   s.wall = static_cast<std::int64_t>(particles_.count(sim::Kind::Wall));
   s.dummy = static_cast<std::int64_t>(particles_.count(sim::Kind::Dummy));
   s.body = static_cast<std::int64_t>(particles_.count(sim::Kind::Body));
+  s.open = static_cast<std::int64_t>(particles_.count(sim::Kind::Open));
+  s.open_faces = static_cast<int>(open_.size());
+  s.open_inserted = open_.inserted();
+  s.open_removed = open_.removed();
   const sim::RunStatistics& st = state_.stats;
   s.times = st.times;
   s.wall_time_session = seconds_since(session_start_);

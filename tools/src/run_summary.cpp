@@ -39,7 +39,11 @@ std::string summary_json(const RunSummary& s) {
   j["threads"] = s.threads;
   j["solver"] = {{"method", s.solver}, {"pressure_solver", s.pressure_solver}};
   j["particles"] = {{"total", s.particles_total}, {"fluid", s.fluid}, {"wall", s.wall}, {"dummy", s.dummy},
-                    {"body", s.body}};
+                    {"body", s.body}, {"open", s.open}};
+  if (s.open_faces > 0)
+    j["open_boundaries"] = {{"faces", s.open_faces}, {"inserted", s.open_inserted}, {"removed", s.open_removed}};
+  else
+    j["open_boundaries"] = nullptr;
   j["wall_time"] = {{"total", number(s.wall_time_total)},
                     {"session", number(s.wall_time_session)},
                     {"neighbours", number(s.times.neighbours)},

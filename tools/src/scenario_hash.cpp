@@ -5,6 +5,7 @@
 #include <iterator>
 
 #include "inundate/scenarios/scenario_loader.hpp"
+#include "inundate/tools/open_boundaries.hpp"
 #include "inundate/tools/wave_makers.hpp"
 
 namespace inundate::tools {
@@ -23,8 +24,10 @@ std::string scenario_hash(const scenarios::Scenario& scenario) {
   physics.duration = 0.0;
   physics.outputs = scenarios::OutputSettings{};
   std::string bytes = scenarios::to_yaml(physics);
-  // The bytes of the files that drive the motion (wave maker CSVs) are physics too.
-  for (const std::string& file : wave_maker_files(scenario)) {
+  // The bytes of the files that drive the motion (wave maker and inflow CSVs) are physics too.
+  std::vector<std::string> files = wave_maker_files(scenario);
+  for (const std::string& file : open_boundary_files(scenario)) files.push_back(file);
+  for (const std::string& file : files) {
     bytes += "\nfile " + file + "\n";
     std::ifstream in(file, std::ios::binary);
     if (in) bytes.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());

@@ -95,7 +95,7 @@ void MaxFields::update(const Particles& p, double time) {
   top_.assign(n, -std::numeric_limits<double>::infinity());
   speed_.assign(n, 0.0);
   for (std::size_t a = 0; a < p.size(); ++a) {
-    if (p.kind[a] != Kind::Fluid) continue;
+    if (!p.is_water(a)) continue;  // open-boundary buffers are water too
     const Vec3& x = p.position[a];
     const double fi = std::floor((x[0] - g.x0) / g.cell);
     if (!(fi >= 0 && fi < g.nx)) continue;

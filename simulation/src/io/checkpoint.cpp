@@ -142,6 +142,23 @@ std::optional<BodiesCheckpoint> read_bodies(hid_t root, const std::string& file)
   return b;
 }
 
+void write_open_boundaries(hid_t root, const std::vector<double>& state, const std::string& file) {
+  const std::string where = "/open_boundaries";
+  H5Handle g = create_group(root, "open_boundaries", file, where);
+  write_attribute<std::int64_t>(g.get(), "count", static_cast<std::int64_t>(state.size()), file, where);
+  if (!state.empty()) write_dataset<double>(g.get(), "state", state.data(), state.size(), 0, file, where);
+}
+
+std::optional<std::vector<double>> read_open_boundaries(hid_t root, const std::string& file) {
+  if (!has_link(root, "open_boundaries")) return std::nullopt;
+  const std::string where = "/open_boundaries";
+  H5Handle g = open_group(root, "open_boundaries", file, where);
+  const auto n = read_attribute<std::int64_t>(g.get(), "count", file, where);
+  if (n < 0) refuse(file, where + ": negative count");
+  if (n == 0) return std::vector<double>{};
+  return read_dataset<double>(g.get(), "state", static_cast<std::size_t>(n), 0, file, where);
+}
+
 std::optional<fields::MaxFieldsState> read_fields(hid_t root, const char* name, const std::string& file) {
   if (!has_link(root, name)) return std::nullopt;
   const std::string where = std::string("/") + name;
@@ -186,7 +203,8 @@ H5Handle open_checkpoint(const std::filesystem::path& path, const std::string& f
 
 void write_checkpoint(const std::filesystem::path& path, const Particles& p, const RunState& s,
                       const std::string& scenario_hash, const fields::MaxFieldsState* fields,
-                      const fields::MaxFieldsState* fields_end, const BodiesCheckpoint* bodies) {
+                      const fields::MaxFieldsState* fields_end, const BodiesCheckpoint* bodies,
+                      const std::vector<double>* open_boundaries) {
   const std::string file = path.string();
   const std::filesystem::path tmp = temp_path_for(path);
   const std::string tmp_file = tmp.string();
@@ -206,6 +224,7 @@ void write_checkpoint(const std::filesystem::path& path, const Particles& p, con
     if (fields != nullptr) write_fields(f.get(), "fields", *fields, tmp_file);
     if (fields_end != nullptr) write_fields(f.get(), "fields_end", *fields_end, tmp_file);
     if (bodies != nullptr) write_bodies(f.get(), *bodies, tmp_file);
+    if (open_boundaries != nullptr) write_open_boundaries(f.get(), *open_boundaries, tmp_file);
     check(f.close(), tmp_file, "closing");
   } catch (...) {
     std::error_code ec;
@@ -236,6 +255,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   c.fields = read_fields(f.get(), "fields", file);
   c.fields_end = read_fields(f.get(), "fields_end", file);
   c.bodies = read_bodies(f.get(), file);
+  c.open_boundaries = read_open_boundaries(f.get(), file);
   check(f.close(), file, "closing");
   return c;
 }

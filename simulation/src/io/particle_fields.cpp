@@ -71,7 +71,9 @@ void read_particle_fields(hid_t loc, std::string_view where, std::size_t n, Part
     QuietErrors quiet;
     H5Handle set = check_dataset(H5Dopen2(loc, "kind", H5P_DEFAULT), file, "reading " + kind_path);
     const std::string names = read_string_attribute(set.get(), "kind_names", file, kind_path);
-    if (names != kind_names_csv())
+    // Kinds are only ever appended: a file of an older build names a prefix of this build's list.
+    const std::string_view current = kind_names_csv();
+    if (!(current.substr(0, names.size()) == names && (names.size() == current.size() || current[names.size()] == ',')))
       refuse(file, kind_path + " numbers kinds as \"" + names + "\", this build expects \"" +
                        std::string(kind_names_csv()) + "\"");
   }

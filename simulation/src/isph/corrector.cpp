@@ -18,8 +18,8 @@ void pressure_gradient(const Particles& p, const std::vector<double>& pressure, 
       const auto j = c.list.index[q];
       const Vec3 xij = p.position[i] - p.position[j];
       const double f = c.kernel.gradient_factor(norm(xij));
-      const double pj = p.kind[j] == Kind::Fluid
-                            ? pressure[j]
+      const double pj = p.is_water(j)
+                            ? pressure[j]  // fluid, or an open-boundary particle's prescribed (Dirichlet) pressure
                             : pi + solid_pressure_offset(p, static_cast<std::size_t>(i), j, u_star[i], dt, c.config);
       s += xij * (f * (corrected_interior ? pj - pi : pj + pi));
     }

@@ -41,7 +41,7 @@ double IsphSolver::stable_time_step(const Particles& p) const {
   const auto N = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for schedule(static) reduction(max : umax2)
   for (std::int64_t i = 0; i < N; ++i)
-    if (p.kind[i] == Kind::Fluid) umax2 = std::max(umax2, norm2(p.velocity[i]));
+    if (p.is_water(static_cast<std::size_t>(i))) umax2 = std::max(umax2, norm2(p.velocity[i]));
   const double h = kernel_.h();
   double dt = config_.dt_max;
   const double umax = std::max(std::sqrt(umax2), config_.reference_speed);

@@ -66,7 +66,7 @@ void velocity_divergence(const Particles& p, const std::vector<Vec3>& u_star, co
     double s = 0.0;
     for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
       const auto j = c.list.index[q];
-      if (p.kind[j] != Kind::Fluid) continue;
+      if (!p.is_water(j)) continue;  // open-boundary particles bring their prescribed velocity in
       const Vec3 xij = p.position[i] - p.position[j];
       s += dot(u_star[j] - u_star[i], xij) * c.kernel.gradient_factor(norm(xij));
     }

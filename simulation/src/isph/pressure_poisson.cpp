@@ -62,7 +62,10 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
       const auto j = c.list.index[q];
       const double a = laplacian_weight(p.position[i] - p.position[j], c);
       diagonal_sum += a;
-      if (p.kind[j] != Kind::Fluid) {
+      if (p.kind[j] == Kind::Open) {
+        // An open-boundary particle: its pressure is prescribed (Dirichlet), A_ij (p_i − p_j) with p_j known.
+        known -= a * p.pressure[j];
+      } else if (p.kind[j] != Kind::Fluid) {
         // A_ij (p_i − p_j) with p_j = p_i + ρ0 c_ij: a known term.
         known -= a * solid_pressure_offset(p, static_cast<std::size_t>(i), j, u_star[i], dt, c.config);
         diagonal_sum -= a;
@@ -115,10 +118,11 @@ void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unkno
   const auto N = static_cast<std::int64_t>(p.size());
   pressure.resize(p.size());
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < N; ++i) pressure[i] = unknown[i] >= 0 ? solution[unknown[i]] : 0.0;
+  for (std::int64_t i = 0; i < N; ++i)
+    pressure[i] = unknown[i] >= 0 ? solution[unknown[i]] : p.kind[i] == Kind::Open ? p.pressure[i] : 0.0;
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < N; ++s) {
-    if (p.kind[s] == Kind::Fluid) continue;
+    if (p.is_water(static_cast<std::size_t>(s))) continue;
     double wsum = 0.0, psum = 0.0;
     for (std::int64_t q = c.list.begin(s); q < c.list.end(s); ++q) {
       const auto f = c.list.index[q];

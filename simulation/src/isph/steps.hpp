@@ -64,7 +64,7 @@ void smagorinsky_viscosity(const Particles& p, const StepContext& c, std::vector
 void predict_velocity(const Particles& p, const StepContext& c, double dt, const std::vector<double>& nu_t,
                       std::vector<Vec3>& u_star);
 
-// ∇·u*_i = Σ_j V (u*_j − u*_i)·∇W_ij over fluid neighbours, for fluid particles; the walls enter the
+// ∇·u*_i = Σ_j V (u*_j − u*_i)·∇W_ij over fluid and open-boundary neighbours, for fluid particles; the walls enter the
 // projection through their Neumann condition (solid_pressure_offset), not through this source.
 void velocity_divergence(const Particles& p, const std::vector<Vec3>& u_star, const StepContext& c,
                          std::vector<double>& div);
@@ -87,9 +87,9 @@ inline double solid_pressure_offset(const Particles& p, std::size_t i, std::size
 
 // PPE (Asai et al. 2012, step 2): ∇²p_i = (ρ0/Δt) ∇·u*_i + α (ρ0 − ρ*_i)/Δt², with
 // ρ*_i = ρⁿ_i (1 − Δt ∇·u*_i) (linearised continuity), on the fluid particles that are not on the free
-// surface (p = 0 there). Solid neighbours enter with their mirror value (solid_pressure_offset), a known
-// term: the unknowns are fluid pressures only. `unknown[i]` is the row of particle i or -1. Rows are scaled
-// so that the diagonal is positive.
+// surface (p = 0 there). Solid neighbours enter with their mirror value (solid_pressure_offset), open-boundary
+// neighbours with their prescribed pressure (Dirichlet), both known terms: the unknowns are fluid pressures
+// only. `unknown[i]` is the row of particle i or -1. Rows are scaled so that the diagonal is positive.
 void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
                                const std::vector<std::uint8_t>& surface, const std::vector<double>& div,
                                const std::vector<Vec3>& u_star, const StepContext& c, double dt,

@@ -174,7 +174,7 @@ TEST(Overrides, ValuesAreCheckedLikeTheFile) {
        "max in every component"},
       {"scene.basin.ramp.type=circle",
        "--set scene.basin.ramp.type: unknown node type 'circle'; expected one of: group, box, polygon, water, "
-       "domain, terrain, buildings, mesh, sea, bore, debris, gauge, clip, wave_maker"},
+       "domain, terrain, buildings, mesh, sea, bore, debris, gauge, clip, wave_maker, inflow, outflow"},
       {"scene.basin.ramp.name=tank",
        "--set scene.basin.ramp.name: duplicate node name 'tank' (also on line 26); expected unique names among "
        "sibling nodes"},

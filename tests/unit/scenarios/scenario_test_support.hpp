@@ -169,6 +169,18 @@ inline void expect_same_node(const SceneNode& a, const SceneNode& b) {
       EXPECT_EQ(c.interpolation, d.interpolation);
       break;
     }
+    case NodeType::Inflow:
+    case NodeType::Outflow: {
+      const OpenBoundaryNode& c = a.open_boundary;
+      const OpenBoundaryNode& d = b.open_boundary;
+      EXPECT_EQ(c.face, d.face);
+      EXPECT_EQ(c.level, d.level);
+      EXPECT_EQ(c.velocity, d.velocity);
+      EXPECT_EQ(c.tangential_velocity, d.tangential_velocity);
+      EXPECT_EQ(c.file, d.file);
+      EXPECT_EQ(c.width, d.width);
+      break;
+    }
     case NodeType::Group:
       break;
   }

@@ -123,7 +123,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{"scene:\n  - {min: [0, 0], max: [1, 1]}\n", 6,
                  "test.yaml:6:5: scene.0.type: missing required key 'type' in scene node scene.0; expected type: one "
                  "of group, box, polygon, water, domain, terrain, buildings, mesh, sea, bore, debris, gauge, clip, "
-                 "wave_maker"},
+                 "wave_maker, inflow, outflow"},
         BadValue{"scene:\n  - {type: box, min: [0, 0], max: [1, 1], vertices: [[0, 0], [1, 0], [0, 1]]}\n", 6,
                  "test.yaml:6:43: scene.0.vertices: unknown key 'vertices' in box node scene.0; allowed keys: type, "
                  "name, transform, children, min, max, hollow, open_faces"},

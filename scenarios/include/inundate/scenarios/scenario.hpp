@@ -19,7 +19,7 @@ struct Transform {
   Vec rotation_deg{0, 0, 0};
 };
 
-enum class NodeType { Group, Box, Polygon, Water, Terrain, Buildings, Mesh, Sea, Domain, Debris, Gauge, Clip, Bore, WaveMaker };
+enum class NodeType { Group, Box, Polygon, Water, Terrain, Buildings, Mesh, Sea, Domain, Debris, Gauge, Clip, Bore, WaveMaker, Inflow, Outflow };
 
 // A box: axis-aligned in the node's own frame, from `min` to `max`.
 //  - as a solid (`hollow: false`): the box volume is solid, wall layers fill it from its surface inward;
@@ -184,6 +184,19 @@ struct WaveMakerNode {
   WaveInterpolation interpolation = WaveInterpolation::Linear;
 };
 
+// An open boundary on a vertical face of the domain (simulation/forcing/open_boundary.hpp), node types `inflow`
+// and `outflow`. Inflow: the water level and the velocity into the domain are prescribed, as constants or a CSV
+// time series (e.g. taken from a regional tsunami model at that boundary). Outflow: water leaves through the face;
+// the buffer's pressure is hydrostatic under its own level (or under `level` when given).
+struct OpenBoundaryNode {
+  std::string face;                 // xmin or xmax (3D also ymin, ymax); not one of the domain's walls
+  std::optional<double> level;      // local vertical coordinate of the water surface (inflow: required without file)
+  double velocity = 0.0;            // inflow: m/s into the domain, normal to the face (negative: out)
+  double tangential_velocity = 0.0; // inflow, 3D: m/s along the face (+y for x faces, +x for y faces)
+  std::string file;                 // inflow: CSV rows time,level,velocity[,tangential_velocity] instead of constants
+  double width = 0.0;               // m of buffer inside the face; 0: the kernel support rounded up to whole Δx, + Δx
+};
+
 struct SceneNode {
   NodeType type = NodeType::Group;
   std::string name;  // optional; unique among siblings when given
@@ -200,6 +213,7 @@ struct SceneNode {
   GaugeNode gauge;
   ClipNode clip;
   WaveMakerNode wave_maker;
+  OpenBoundaryNode open_boundary;  // inflow, outflow
   std::vector<SceneNode> children;
   int source_line = 0;  // 1-based line in the scenario file, for messages
 };

@@ -25,7 +25,10 @@ struct RunSummary {
   std::string solver = "isph";
   std::string pressure_solver;
 
-  std::int64_t particles_total = 0, fluid = 0, wall = 0, dummy = 0, body = 0;
+  std::int64_t particles_total = 0, fluid = 0, wall = 0, dummy = 0, body = 0, open = 0;
+  // Open boundaries (inflow/outflow faces): particles that entered and left through them over the run.
+  int open_faces = 0;
+  std::int64_t open_inserted = 0, open_removed = 0;
 
   double wall_time_total = 0.0;    // all sessions of the run: phases restored from the checkpoint + this one
   double wall_time_session = 0.0;  // this invocation, setup included
@@ -48,7 +51,8 @@ struct RunSummary {
 // The JSON text of summary.json:
 //   inundate_version, scenario, scenario_file, scenario_hash, status, message, dimension, duration,
 //   simulated_time, steps, resumed, resumed_from {time, step} | null, threads,
-//   solver {method, pressure_solver}, particles {total, fluid, wall, dummy, body},
+//   solver {method, pressure_solver}, particles {total, fluid, wall, dummy, body, open},
+//   open_boundaries {faces, inserted, removed} | null (particles that entered / left through inflow/outflow faces),
 //   wall_time {total, session, neighbours, ppe_assembly, ppe_solve, other, output} (seconds),
 //   ppe {iterations_mean, iterations_max, residual_max}, dt {min, max}, volume_error {max, final, mean_max},
 //   outputs {directory, snapshots, run_h5, run_xdmf, checkpoint (null when none), gauges,

@@ -5,7 +5,7 @@
 //   /            attributes: format = "inundate-checkpoint-1" (string), dimension (int32),
 //                particle_count (int64), scenario_hash (string)
 //   /particles   position N x 3 float64, velocity N x 3 float64, pressure N float64,
-//                kind N uint8 (attribute kind_names = "fluid,wall,dummy,body"), id N int64,
+//                kind N uint8 (attribute kind_names = "fluid,wall,dummy,body,open"), id N int64,
 //                normal N x 3 float64, wall_ref N int32, body N int32
 //   /state       attributes (RunState): time float64, step int64, dt float64,
 //                snapshot_count int64, next_snapshot_time float64
@@ -25,6 +25,9 @@
 //                angular velocity x y z), coupling count x 6 float64 (AddedMassState: acceleration, angular
 //                acceleration of the last kick), contact_memory contacts x 12 float64 (BodySystem::contact_memory;
 //                absent when contacts = 0)
+//   /open_boundaries  (inflow/outflow faces; only when the run has them) attribute count int64; dataset state
+//                count float64 (forcing::OpenBoundaries::state(): next particle id, then per face the slab offset,
+//                particles inserted, particles removed). The particle count changes during such a run.
 // All types are stored little-endian exactly as in memory, so values (infinity included) round-trip
 // bitwise.
 #include <filesystem>
@@ -53,7 +56,8 @@ inline constexpr const char* kCheckpointFormat = "inundate-checkpoint-1";
 // `fields`, `fields_end`: written as /fields and /fields_end when given.
 void write_checkpoint(const std::filesystem::path& path, const Particles& p, const RunState& s,
                       const std::string& scenario_hash, const fields::MaxFieldsState* fields = nullptr,
-                      const fields::MaxFieldsState* fields_end = nullptr, const BodiesCheckpoint* bodies = nullptr);
+                      const fields::MaxFieldsState* fields_end = nullptr, const BodiesCheckpoint* bodies = nullptr,
+                      const std::vector<double>* open_boundaries = nullptr);
 
 struct Checkpoint {
   Particles particles;
@@ -61,6 +65,7 @@ struct Checkpoint {
   std::string scenario_hash;
   std::optional<fields::MaxFieldsState> fields, fields_end;
   std::optional<BodiesCheckpoint> bodies;
+  std::optional<std::vector<double>> open_boundaries;
 };
 
 struct CheckpointFields {

@@ -10,7 +10,7 @@
 //     position   N x 3 float64 (z = 0 in 2D)
 //     velocity   N x 3 float64
 //     pressure   N     float64
-//     kind       N     uint8, attribute kind_names = "fluid,wall,dummy,body" (value k = k-th name)
+//     kind       N     uint8, attribute kind_names = "fluid,wall,dummy,body,open" (value k = k-th name)
 //     id         N     int64
 //
 // Serial HDF5: use from one thread. Errors throw std::runtime_error naming the file and operation.
