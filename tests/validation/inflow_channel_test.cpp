@@ -1,6 +1,7 @@
 // Open boundaries (issue 4): "a steady inflow of known depth and velocity into a flat channel keeps that depth
 // and discharge within 5% downstream". scenarios/inflow_channel_2d: 0.2 m of water at 0.5 m/s through a 4 m
-// flat channel, an inflow face at x = 0 and an outflow face at x = 4 m, run through `inundate run`'s loop.
+// flat channel, an inflow face at x = 0 and an outflow face at x = 4 m with the tailwater level, for 8 s (the
+// water passes the channel once), run through `inundate run`'s loop.
 // Measured downstream of the inflow buffer and upstream of the outflow buffer (1 m ≤ x ≤ 3 m):
 //  - the depth at the depth gauges (1, 2, 3 m) at every sample after the first second;
 //  - from the final state (checkpoint.h5): the mean depth as the water's volume over the window's length, and
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 
 TEST(InflowChannel, SteadyInflowKeepsDepthAndDischargeDownstream) {
   const fs::path file = fs::path(INUNDATE_SOURCE_DIR) / "scenarios" / "inflow_channel_2d" / "inflow_channel_2d.yaml";
-  const scenarios::Scenario s = scenarios::load_scenario(file, {scenarios::parse_override("duration=4")});
+  const scenarios::Scenario s = scenarios::load_scenario(file);  // 8 s: the water passes the channel once
   const double depth = 0.2, velocity = 0.5, q_in = depth * velocity;
   const fs::path out = fs::temp_directory_path() / ("inundate_inflow_channel_" + std::to_string(::getpid()));
   fs::remove_all(out);
