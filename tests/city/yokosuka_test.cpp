@@ -71,11 +71,12 @@ TEST(Yokosuka, BuildingsPresentNoFluidInsideSolidsNormalsOutward) {
     std::printf("  dot %.3f at (%.1f, %.1f, %.1f), normal (%.3f, %.3f, %.3f)\n", nc.worst_dot[k], x.x, x.y, x.z,
                 n.x, n.y, n.z);
   }
-  // The issue asks for none below 0.9. What is left (70 of 80 426 when measured, with the outer layer that fills
-  // the lattice sites within Δx/2 outside faces at an angle; 38 of 63 867 without it) sits where building parts meet
-  // in features under Δx, and the count moves with the check's own voxel (measured with the seeder's step at
-  // Δx/2: 151 at Δx, 36 at Δx/2, 67 at Δx/4): two discretisations of the same geometry disagree there.
-  // Asserted: at most 0.1%.
+  // The issue asks for none below 0.9. What is left (66 of 80 426 when measured; 70 before the seeder took the
+  // direction to the exact nearest boundary point where its own gradient vanished, 12 of them zero normals) sits in
+  // features under Δx: a row of six small buildings 0.5–2 m apart (local x 143–158, y −181..−132) and the
+  // junctions of the parts of building 7. Exact nearest-boundary normals everywhere at junctions were measured
+  // worse (96): the check's own field rounds concave edges and closes those gaps within its voxel, so two
+  // discretisations of the same geometry disagree there. Asserted: at most 0.1%.
   EXPECT_GT(nc.checked, 50000u);
   EXPECT_LE(static_cast<double>(nc.below), 1e-3 * static_cast<double>(nc.checked));
 

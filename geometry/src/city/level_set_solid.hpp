@@ -4,10 +4,12 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include "../solids.hpp"
 #include "level_set.hpp"
+#include "union_surface.hpp"
 
 namespace inundate::geometry {
 
@@ -110,7 +112,14 @@ struct LevelSetSolid final : Solid {
     return depth;
   }
   Vec3 outward_normal(const Vec3& x, double e, int dim) const override {
-    if (const auto j = junction(x)) return j->normal;
+    if (const auto j = junction(x)) {
+      if (sim::norm(j->normal) > 0.5) return j->normal;
+      // No gradient from the lattice search: x outside (a lattice site of the outer layer) is its own best exterior
+      // point, the probes tie, and its fallback direction best_y − x is zero (12 such normals were (0, 0, 0) on
+      // Yokosuka, between buildings less than Δx apart).
+      if (const auto n = nearest_boundary_direction(x)) return *n;
+      return j->normal;
+    }
     Vec3 n{};  // ∇φ of the union by central differences
     for (int d = 0; d < dim; ++d) {
       Vec3 a = x, b = x;
@@ -119,8 +128,38 @@ struct LevelSetSolid final : Solid {
       n[d] = (distance(a) - distance(b)) / (2 * e);
     }
     const double nn = sim::norm(n);
+    // |∇φ| < ½: the stencil straddles the medial axis (the middle of a part about one spacing thin), where the
+    // differences cancel; any direction to a nearest boundary point is a gradient there (Clarke's generalised
+    // gradient of the distance function), so take that one.
+    if (nn < 0.5) {
+      if (const auto m = nearest_boundary_direction(x)) return *m;
+    }
     return nn > 0 ? n / nn : n;
   }
+
+  // The direction from x to its nearest point of the union's boundary (x inside; away from it, x outside), exact on
+  // the parts' faces (union_surface.hpp): the gradient of the union's signed distance, ±(p − x)/|p − x|. 3D only.
+  std::optional<Vec3> nearest_boundary_direction(const Vec3& x) const {
+    if (!union_surface || dimension_ != 3) return std::nullopt;
+    const auto p = nearest_boundary(x, search_radius + lattice_dx);
+    if (!p || p->distance < 1e-6 * lattice_dx) return std::nullopt;
+    const Vec3 m = contains(x) ? p->point - x : x - p->point;
+    return m / sim::norm(m);
+  }
+  // A boundary point is hidden where another part lies in front of it, within `closing` along its outward
+  // direction: gaps between parts narrower than that are closed, as the level set (sampled at Δx) closes them
+  // and no lattice row fits in them. Sampled every tenth of a spacing.
+  std::optional<UnionSurface::Nearest> nearest_boundary(const Vec3& y, double radius) const {
+    const double step = 0.1 * lattice_dx;
+    const auto hidden = [this, step](const Vec3& q, const Vec3& out, int a, int b) {
+      for (double t = step; t <= closing + 1e-9 * lattice_dx; t += step)
+        if (set_.inside_part_other_than(q + out * t, a, b)) return true;
+      return false;
+    };
+    return union_surface->nearest_boundary_point(y, radius, hidden);
+  }
+  std::shared_ptr<const UnionSurface> union_surface;  // the parts' faces (city solids, 3D; null: none)
+  double closing = 0.0;  // gaps between parts narrower than this count as closed (nearest_boundary)
   double surface_tolerance = 0.0;
   double lattice_dx = 0.0;      // > 0: correct depths inside two parts (junction())
   double search_radius = 0.0;   // the deepest depth that matters (the solid layer thickness)
