@@ -15,6 +15,8 @@ outputs:
     - {name: depth_2m, type: depth, position: [2.0, 0]}
     - {name: depth_3m, type: depth, position: [3.0, 0]}
     - {name: u_2m, type: velocity, position: [2.0, 0.1]}
+  transects:
+    - {name: surface, from: [0.2, 0], to: [3.8, 0], points: 19}   # the water level every 0.2 m
 scene:
   - {type: domain, name: channel, min: [0, 0], max: [4, 0.6], walls: [ymin]}   # a bed, open ends, open top
   - {type: water, name: flow, min: [0, 0], max: [4, 0.2], velocity: [0.5, 0]}   # the steady state at t = 0

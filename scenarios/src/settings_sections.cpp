@@ -97,6 +97,58 @@ Field<OutputSettings> gauges_field() {
   return field;
 }
 
+std::vector<TransectSpec> read_transects(const Value& list, const std::vector<GaugeSpec>& gauges) {
+  if (list.is_null()) return {};
+  if (!list.is_list()) list.fail("expected a list of transects (maps with name, from, to), got " + list.describe());
+  std::vector<TransectSpec> transects;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Value entry(list.node()[i], list.child_path(path_label(list.node()[i], i)), list.where(), list.context());
+    if (!entry.is_map()) entry.fail("expected a transect (a map with name, from, to), got " + entry.describe());
+    TransectSpec spec;
+    transect_section().read(MapView(entry, transect_section().schema().names(), "in transect " + entry.path()), spec);
+    spec.source_line = entry.line();
+    const Value name(lookup(entry.node(), "name"), entry.child_path("name"), entry.where(), entry.context());
+    for (const TransectSpec& other : transects)
+      if (other.name == spec.name)
+        name.fail("duplicate transect name '" + spec.name + "' (also on line " + std::to_string(other.source_line) +
+                  "); expected unique transect names");
+    for (const GaugeSpec& g : gauges)
+      if (g.name == spec.name)
+        name.fail("transect name '" + spec.name + "' is also a gauge's (line " + std::to_string(g.source_line) +
+                  "); expected a name of its own");
+    transects.push_back(spec);
+  }
+  return transects;
+}
+
+Field<OutputSettings> transects_field() {
+  Field<OutputSettings> field;
+  field.shape = {"transects", Shape::NamedList, false, "a list of transects", &transect_section().schema()};
+  // Read after `gauges` (the table's order), whose names it must not repeat.
+  field.read = [](const Value& value, OutputSettings& outputs) {
+    outputs.transects = read_transects(value, outputs.gauges);
+  };
+  field.write = [](YAML::Emitter& out, const OutputSettings& outputs, int dimension) {
+    out << YAML::BeginSeq;
+    for (const TransectSpec& t : outputs.transects) {
+      out << YAML::BeginMap;
+      transect_section().write(out, t, dimension);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  };
+  field.written_if = [](const OutputSettings& outputs) { return !outputs.transects.empty(); };
+  return field;
+}
+
+void check_transect(const MapView& map, const TransectSpec& t) {
+  const int horizontal = map.value().dimension() - 1;
+  bool same = true;
+  for (int a = 0; a < horizontal; ++a) same = same && t.from[a] == t.to[a];
+  if (same) map.find("to")->fail("to is the same horizontal point as from; expected a line of some length");
+  if (t.points == 1) map.find("points")->fail("1 point is not a line; expected 0 (one every 2 dx) or at least 2");
+}
+
 Field<GaugeSpec> direction_field() {
   Field<GaugeSpec> field;
   field.shape = {"direction", Shape::Scalar, false, "+1 or -1"};
@@ -351,6 +403,7 @@ const Section<OutputSettings>& outputs_section() {
                         integer_field("checkpoint_interval", &O::checkpoint_interval, Range::non_negative()),
                         number_field("gauge_interval", &O::gauge_interval, Range::non_negative()),
                         gauges_field(),
+                        transects_field(),
                         section_field("maps", &O::maps, maps_section()),
                         bool_field("surface_meshes", &O::surface_meshes),
                     });
@@ -367,6 +420,19 @@ const Section<GaugeSpec>& gauge_section() {
                                               direction_field(),
                                           },
                                           check_gauge_axis);
+  return section;
+}
+
+const Section<TransectSpec>& transect_section() {
+  static const Section<TransectSpec> section(
+      "in a transect",
+      {
+          name_field("name", &TransectSpec::name, Need::Required),
+          vector_field("from", &TransectSpec::from, zeros, Need::Required),
+          vector_field("to", &TransectSpec::to, zeros, Need::Required),
+          integer_field("points", &TransectSpec::points, Range::closed(0, 10000)),
+      },
+      check_transect);
   return section;
 }
 

@@ -14,6 +14,7 @@ const Section<SolverSettings>& solver_section();
 const Section<OutputSettings>& outputs_section();
 const Section<MapSettings>& maps_section();
 const Section<GaugeSpec>& gauge_section();
+const Section<TransectSpec>& transect_section();
 const Section<Transform>& transform_section();
 // The keys of a gauge node besides name (kind, coordinates, position, axis, direction).
 const Section<GaugeNode>& gauge_node_section();

@@ -14,6 +14,8 @@ outputs:
   snapshot_interval: 1.0
   surface_meshes: true
   checkpoint_interval: 100
+  transects:                # water level every 10 m along the line y = 0, from the city to the open sea
+    - {name: shore_profile, from: [100, 0, 0], to: [400, 0, 0], points: 31}
 scene:
   - type: domain
     name: site

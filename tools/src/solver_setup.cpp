@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace inundate::tools {
 
@@ -62,6 +63,23 @@ std::vector<sim::GaugeDefinition> make_gauges(const scenarios::Scenario& s) {
     d.axis = g.axis;
     d.direction = g.direction;
     out.push_back(d);
+  }
+  // Transects: water-level gauges NAME.000 ... evenly along the line, both ends included.
+  const int horizontal = s.dimension - 1;
+  for (const auto& t : s.outputs.transects) {
+    double length2 = 0.0;
+    for (int a = 0; a < horizontal; ++a) length2 += (t.to[a] - t.from[a]) * (t.to[a] - t.from[a]);
+    const int n = t.points > 0 ? t.points : std::max(2, 1 + static_cast<int>(std::ceil(std::sqrt(length2) / (2.0 * s.dx) - 1e-9)));
+    for (int k = 0; k < n; ++k) {
+      const double w = static_cast<double>(k) / (n - 1);
+      sim::GaugeDefinition d;
+      char suffix[16];
+      std::snprintf(suffix, sizeof suffix, ".%03d", k);
+      d.name = t.name + suffix;
+      d.kind = sim::GaugeKind::WaterLevel;
+      for (int a = 0; a < horizontal; ++a) d.position[a] = t.from[a] + w * (t.to[a] - t.from[a]);
+      out.push_back(d);
+    }
   }
   return out;
 }

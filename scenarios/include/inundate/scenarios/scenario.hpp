@@ -243,6 +243,17 @@ struct SolverSettings {
   int reorder_interval = 20;            // steps between reorders of particles by cell
 };
 
+// A transect: water-level gauges at `points` evenly spaced points on the horizontal line from `from` to `to`
+// (one number per dimension, the vertical one ignored), both ends included; 0 points: one every 2 dx. In
+// gauges.csv as columns NAME.000, NAME.001, ... (the first at `from`).
+struct TransectSpec {
+  std::string name;
+  Vec from{0, 0, 0};
+  Vec to{0, 0, 0};
+  int points = 0;
+  int source_line = 0;
+};
+
 // Inundation maps (outputs.maps): depth_max, arrival_time, ... on a horizontal grid (README, Outputs).
 struct MapSettings {
   double cell = 0.0;                // m; 0 = 2·dx
@@ -255,6 +266,7 @@ struct OutputSettings {
   bool surface_meshes = false;      // 3D: a free-surface mesh (PLY + OBJ) at every snapshot
   int checkpoint_interval = 200;    // steps; 0 = none
   std::vector<GaugeSpec> gauges;
+  std::vector<TransectSpec> transects;
   double gauge_interval = 0.0;      // s; 0 = every step
   MapSettings maps;
 };
