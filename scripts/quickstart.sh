@@ -5,6 +5,6 @@
 # run.h5 + run.xdmf for ParaView, gauges.csv, summary.json, checkpoint.h5).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh inundate   # the command only; scripts/test.sh builds the tests too
 ./build/release/tools/inundate run scenarios/yokosuka/yokosuka.yaml --out out/yokosuka "$@"
 echo "outputs in $(pwd)/out/yokosuka (open depth_max.tif in QGIS, run.xdmf in ParaView)"

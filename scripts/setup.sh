@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages inundate needs (only those that are missing) and builds it.
-# Usage: scripts/setup.sh            install + configure + build (Release, Ninja) into build/release
+# Usage: scripts/setup.sh            install + configure + build everything (Release, Ninja) into build/release
+#        scripts/setup.sh TARGET...  the same, building only the named targets (quickstart: inundate)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -25,4 +26,8 @@ fi
 
 jobs=$(nproc)
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$jobs"
+if [ $# -gt 0 ]; then
+  cmake --build --preset release -j "$jobs" --target "$@"
+else
+  cmake --build --preset release -j "$jobs"
+fi

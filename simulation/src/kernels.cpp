@@ -20,31 +20,6 @@ Kernel::Kernel(KernelType type, double h, int dimension) : type_(type), h_(h), d
   }
 }
 
-double Kernel::value(double r) const {
-  const double q = r / h_;
-  if (q >= 2.0) return 0.0;
-  if (type_ == KernelType::WendlandC2) {
-    const double a = 1.0 - 0.5 * q;
-    return sigma_ * a * a * a * a * (2.0 * q + 1.0);
-  }
-  if (q < 1.0) return sigma_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-  const double b = 2.0 - q;
-  return sigma_ * 0.25 * b * b * b;
-}
-
-double Kernel::gradient_factor(double r) const {
-  const double q = r / h_;
-  if (q >= 2.0) return 0.0;
-  if (type_ == KernelType::WendlandC2) {
-    // dW/dq = -5 q (1 - q/2)^3 σ  →  (1/r) dW/dr = -5 (1 - q/2)^3 σ / h²
-    const double a = 1.0 - 0.5 * q;
-    return -5.0 * a * a * a * sigma_ / (h_ * h_);
-  }
-  if (q < 1.0) return sigma_ * (-3.0 + 2.25 * q) / (h_ * h_);
-  const double b = 2.0 - q;
-  return -0.75 * sigma_ * b * b / (q * h_ * h_);
-}
-
 double lattice_number_density(const Kernel& kernel, double dx) {
   const int reach = static_cast<int>(std::ceil(kernel.support() / dx));
   const int kz = kernel.dimension() == 3 ? reach : 0;

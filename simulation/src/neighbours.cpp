@@ -59,7 +59,7 @@ CellGrid build_cell_grid(const std::vector<Vec3>& x, double cell, int dimension)
 }
 
 void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double radius, int dimension,
-                          NeighbourList& out) {
+                          NeighbourList& out, const std::vector<std::uint8_t>* owners) {
   // Cells may be smaller than the radius: the stencil reaches ceil(radius/cell) cells each way. (Cells of
   // half the radius visit fewer candidates, but measured no faster at 10^6 particles on 2 cores.)
   const int reach = static_cast<int>(std::ceil(radius / g.cell - 1e-9));
@@ -80,6 +80,7 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
     mine.reserve((first[t + 1] - first[t]) * (dimension == 3 ? 64 : 24));
     const int kz = dimension == 3 ? reach : 0;
     for (std::size_t i = first[t]; i < first[t + 1]; ++i) {
+      if (owners && !(*owners)[i]) continue;  // an empty row (offset[i + 1] stays 0)
       const Vec3 xi = x[i];
       const int ci = std::clamp(static_cast<int>(std::floor((xi.x - g.origin.x) / g.cell)), 0, g.nx - 1);
       const int cj = std::clamp(static_cast<int>(std::floor((xi.y - g.origin.y) / g.cell)), 0, g.ny - 1);

@@ -61,8 +61,12 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
     p.permute(cell_order(g));
   }
   {
+    // Dummy particles need no row: no operator sums over a dummy's neighbours (their pressure is their wall
+    // particle's, scatter_pressure). In a city most particles are dummies deep in the ground and buildings.
+    owners_.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) owners_[i] = p.kind[i] != Kind::Dummy;
     const CellGrid g = build_cell_grid(p.position, support, dim);
-    build_neighbour_list(p.position, g, support, dim, list_);
+    build_neighbour_list(p.position, g, support, dim, list_, &owners_);
   }
   times.neighbours += seconds_since(t0);
   t0 = Clock::now();

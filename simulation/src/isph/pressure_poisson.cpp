@@ -133,6 +133,10 @@ void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unkno
     }
     pressure[s] = wsum > 0.0 ? psum / wsum : 0.0;
   }
+  // Dummy particles (no neighbour row): their wall particle's pressure.
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < N; ++s)
+    if (p.kind[s] == Kind::Dummy) pressure[s] = p.wall_ref[s] >= 0 ? pressure[p.wall_ref[s]] : 0.0;
 }
 
 }  // namespace inundate::sim::isph

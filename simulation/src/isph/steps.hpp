@@ -95,8 +95,9 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
                                const std::vector<Vec3>& u_star, const StepContext& c, double dt,
                                std::vector<std::int32_t>& unknown, PoissonSystem& system);
 
-// Scatters the solution to the fluid (p = 0 on the free surface) and gives each solid particle next to
-// fluid the Shepard average of its neighbours' mirror values (for output and gauges only).
+// Scatters the solution to the fluid (p = 0 on the free surface) and gives each wall and body particle next to
+// fluid the Shepard average of its neighbours' mirror values, each dummy its wall particle's (for output and
+// gauges only).
 void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unknown,
                       const std::vector<double>& solution, const std::vector<Vec3>& u_star, const StepContext& c,
                       double dt, std::vector<double>& pressure);

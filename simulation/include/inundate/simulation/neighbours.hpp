@@ -35,9 +35,11 @@ struct CellGrid {
 // Counting sort of particles into cells of size `cell`.
 CellGrid build_cell_grid(const std::vector<Vec3>& x, double cell, int dimension);
 
-// All pairs closer than `radius` (strictly); the grid's cells may be smaller than the radius.
+// All pairs closer than `radius` (strictly); the grid's cells may be smaller than the radius. With `owners`,
+// only particles with owners[i] != 0 get their row (the others an empty one; they still appear in the rows of
+// their neighbours).
 void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& grid, double radius, int dimension,
-                          NeighbourList& out);
+                          NeighbourList& out, const std::vector<std::uint8_t>* owners = nullptr);
 
 // Order that sorts particles by cell (for memory locality); feed to Particles::permute.
 std::vector<std::uint32_t> cell_order(const CellGrid& grid);

@@ -56,7 +56,8 @@ class IsphSolver {
   // PPE that does not converge. Phase times are added to `times`.
   StepReport step(Particles& p, double dt, std::int64_t step_index, PhaseTimes& times);
 
-  // Neighbour list of the particle positions at the start of the last step (for gauges).
+  // Neighbour list of the particle positions at the start of the last step (for gauges); dummy particles have
+  // empty rows (they appear in their neighbours' rows).
   const NeighbourList& neighbours() const { return list_; }
   // Fluid particles flagged free surface in the last step (1/0 per particle).
   const std::vector<std::uint8_t>& free_surface() const { return surface_; }
@@ -76,6 +77,7 @@ class IsphSolver {
   double n0_;
   std::unique_ptr<PressureSolver> pressure_solver_;
   NeighbourList list_;
+  std::vector<std::uint8_t> owners_;  // particles with a row in list_ (all but dummies)
   // work arrays, reused between steps
   std::vector<double> number_density_;
   std::vector<std::uint8_t> surface_;
