@@ -63,3 +63,6 @@ if(benchmark_FOUND)
   add_executable(bench_bodies ${CMAKE_CURRENT_SOURCE_DIR}/bench/bodies_contacts_bench.cpp)
   target_link_libraries(bench_bodies PRIVATE inundate_simulation benchmark::benchmark)
 endif()
+# The body share of a coupled fluid–body step (plain figures, not Google Benchmark: a step takes seconds).
+add_executable(bench_coupled_bodies ${CMAKE_CURRENT_SOURCE_DIR}/bench/coupled_bodies_bench.cpp)
+target_link_libraries(bench_coupled_bodies PRIVATE inundate_tools)

@@ -169,6 +169,7 @@ void ProgressReporter::print_summary(const RunSummary& s) {
                                                               {"ppe assembly", s.times.ppe_assembly},
                                                               {"ppe solve", s.times.ppe_solve},
                                                               {"other", s.times.other},
+                                                              {"bodies", s.times.bodies},
                                                               {"output", s.times.output}};
   for (const auto& [name, seconds] : phases) {
     const double share = s.wall_time_total > 0.0 ? 100.0 * seconds / s.wall_time_total : 0.0;

@@ -418,7 +418,7 @@ void Run::start_resumed() {
   resumed_from_time_ = state_.time;
   resumed_from_step_ = state_.step;
   const sim::PhaseTimes& t = state_.stats.times;
-  previous_sessions_ = t.neighbours + t.ppe_assembly + t.ppe_solve + t.other + t.output;
+  previous_sessions_ = t.neighbours + t.ppe_assembly + t.ppe_solve + t.other + t.bodies + t.output;
 
   bool gauges_created = false;
   std::size_t gauges_dropped = 0;

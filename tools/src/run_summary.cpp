@@ -50,6 +50,7 @@ std::string summary_json(const RunSummary& s) {
                     {"ppe_assembly", number(s.times.ppe_assembly)},
                     {"ppe_solve", number(s.times.ppe_solve)},
                     {"other", number(s.times.other)},
+                    {"bodies", number(s.times.bodies)},
                     {"output", number(s.times.output)}};
   j["ppe"] = {{"iterations_mean", number(s.ppe_iterations_mean)},
               {"iterations_max", s.ppe_iterations_max},

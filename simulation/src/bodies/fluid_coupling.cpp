@@ -117,7 +117,7 @@ CoupledStepReport coupled_step(IsphSolver& solver, Particles& p, BodySystem& bod
   r.bodies = bodies.step(dt, statics);
   r.contact_impulse = contact_impulse_per_body(bodies);
   update_body_particles(bodies.bodies(), frames, p);
-  times.other += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  times.bodies += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 

@@ -50,6 +50,7 @@ void write_state(hid_t root, const RunState& s, const std::string& file) {
   write_attribute<double>(times.get(), "ppe_solve", t.ppe_solve, file, tp);
   write_attribute<double>(times.get(), "other", t.other, file, tp);
   write_attribute<double>(times.get(), "output", t.output, file, tp);
+  write_attribute<double>(times.get(), "bodies", t.bodies, file, tp);
 }
 
 RunState read_state(hid_t root, const std::string& file) {
@@ -82,6 +83,8 @@ RunState read_state(hid_t root, const std::string& file) {
   t.ppe_solve = read_attribute<double>(times.get(), "ppe_solve", file, tp);
   t.other = read_attribute<double>(times.get(), "other", file, tp);
   t.output = read_attribute<double>(times.get(), "output", file, tp);
+  // Absent in checkpoints written before the bodies phase was timed on its own.
+  t.bodies = has_attribute(times.get(), "bodies") ? read_attribute<double>(times.get(), "bodies", file, tp) : 0.0;
   return s;
 }
 

@@ -10,6 +10,7 @@ struct PhaseTimes {  // wall-clock seconds, accumulated; not part of the bitwise
   double ppe_assembly = 0.0;
   double ppe_solve = 0.0;
   double other = 0.0;
+  double bodies = 0.0;  // rigid debris: fluid loads, added mass, ETI contacts, body particles (coupled_step)
   double output = 0.0;
 };
 

@@ -53,7 +53,7 @@ struct RunSummary {
 //   simulated_time, steps, resumed, resumed_from {time, step} | null, threads,
 //   solver {method, pressure_solver}, particles {total, fluid, wall, dummy, body, open},
 //   open_boundaries {faces, inserted, removed} | null (particles that entered / left through inflow/outflow faces),
-//   wall_time {total, session, neighbours, ppe_assembly, ppe_solve, other, output} (seconds),
+//   wall_time {total, session, neighbours, ppe_assembly, ppe_solve, other, bodies, output} (seconds),
 //   ppe {iterations_mean, iterations_max, residual_max}, dt {min, max}, volume_error {max, final, mean_max},
 //   outputs {directory, snapshots, run_h5, run_xdmf, checkpoint (null when none), gauges,
 //   resolved_scenario},

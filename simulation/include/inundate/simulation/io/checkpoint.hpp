@@ -13,7 +13,7 @@
 //                ppe_iterations_max int64, ppe_residual_max float64, dt_min float64, dt_max float64,
 //                volume_error_max float64, volume_error_last float64
 //   /state/statistics/times  attributes (PhaseTimes, float64 seconds): neighbours, ppe_assembly,
-//                ppe_solve, other, output
+//                ppe_solve, other, output, bodies (absent in older checkpoints: 0)
 //   /fields      (inundation maps, fields/max_fields.hpp; only when the run keeps them) attributes:
 //                dimension int32, dx, threshold, last_update_time float64, updates int64, x0, y0, cell
 //                float64, nx, ny int32; datasets (ny x nx, row 0 south): ground, depth_max, speed_max,
