@@ -44,6 +44,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSnapshotSlack = 1e-12;  // s: a snapshot is due when time >= next - slack
 constexpr double kEndFraction = 1e-12;    // the run ends when less than this fraction of the duration is left
+// A stable time step below this fraction of the body-force limit 0.25 √(h/g) means the flow has diverged (at
+// laboratory scale, h = 1 cm: particles faster than about 250 m/s); the run stops instead of crawling on.
+constexpr double kCollapseFraction = 1e-3;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -137,6 +140,7 @@ class Run {
   void write_run_products();
   void checkpoint_now(const std::filesystem::path& path);
   sim::StepReport take_step(double dt);
+  [[noreturn]] void fail_on_collapsed_time_step(double stable) const;
   void sample_bodies();
   void write_body_meshes();
 
@@ -165,6 +169,7 @@ class Run {
   GaugeLog bodies_log_;  // bodies.csv
   GaugeLog steps_;  // steps.csv: one row per step (time step, PPE iterations and residual, volume error)
   double last_snapshot_time_ = kNaN;
+  double dt_floor_ = 0.0;  // kCollapseFraction of the body-force limit; 0 without gravity
   // The state before the step that was shortened to land on the duration: the checkpoint at the end.
   std::optional<std::pair<sim::Particles, sim::RunState>> resume_point_;
   bool resumed_ = false;
@@ -261,6 +266,8 @@ void Run::seed_and_build_solver() {
                                    : sim::fields::sample_ground(ground, g.position.x,
                                                                 scenario_.dimension == 3 ? g.position.y : 0.0);
   sampler_ = std::make_unique<sim::GaugeSampler>(std::move(gauges), solver_->kernel(), scenario_.dx);
+  const double g = sim::norm(config.gravity);
+  dt_floor_ = g > 0.0 ? kCollapseFraction * 0.25 * std::sqrt(solver_->kernel().h() / g) : 0.0;
   gauge_names_ = sampler_->column_names(scenario_.dimension);
   // From the seeded (unmoved) particles, also when resuming: the plate's rest positions come from here.
   pistons_ = make_pistons(scenario_, seed_, [this](const std::string& line) { progress_.info(line); });
@@ -279,6 +286,28 @@ sim::StepReport Run::take_step(double dt) {
                                  state_.step,
                                  state_.stats.times);
   return body_step_.fluid;
+}
+
+// A diverged flow: the stable time step collapsed (a particle thousands of times faster than gravity waves).
+void Run::fail_on_collapsed_time_step(double stable) const {
+  std::size_t fastest = 0;
+  double speed2 = -1.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (particles_.kind[i] == sim::Kind::Wall || particles_.kind[i] == sim::Kind::Dummy) continue;
+    const double s2 = sim::norm2(particles_.velocity[i]);
+    if (s2 > speed2) {
+      speed2 = s2;
+      fastest = i;
+    }
+  }
+  const sim::Vec3& x = particles_.position[fastest];
+  throw sim::SimulationFailure(
+      "the flow diverged: the stable time step fell to " + g6(stable) + " s, below " + g6(kCollapseFraction) +
+          " of the body-force limit (" + g6(dt_floor_ / kCollapseFraction) + " s); the fastest particle (id " +
+          std::to_string(particles_.id[fastest]) + ", " + std::string(sim::kind_name(particles_.kind[fastest])) +
+          ", at " + g6(x.x) + ", " + g6(x.y) + ", " + g6(x.z) + ") moves at " + g6(std::sqrt(std::max(speed2, 0.0))) +
+          " m/s",
+      {fastest});
 }
 
 // One row per body: pose, velocities, the fluid force and the contact impulse of the last step.
@@ -480,6 +509,7 @@ Status Run::advance() {
         debris_.empty() ? solver_->stable_time_step(particles_) : sim::coupled_time_step(*solver_, particles_);
     if (!(stable > 0.0) || !std::isfinite(stable))
       throw sim::SimulationFailure("the stable time step is " + g6(stable) + " s (expected a positive number)", {});
+    if (stable < dt_floor_) fail_on_collapsed_time_step(stable);
     // The run ends on `duration` without a sliver of a step: the PPE source scales with 1/Δt², so a tiny last
     // step would kick the pressure. When less than two stable steps remain, the rest is split in halves.
     const bool last = stable >= remaining;

@@ -213,6 +213,18 @@ TEST(RunScenario, SimulationFailureLeavesDiagnostics) {
   EXPECT_TRUE(logged);
 }
 
+// A diverged flow stops with a failure that names the fastest particle, instead of crawling on at a time step
+// of 1e-12 s (the Synolakis runup case did that for an hour).
+TEST(RunScenario, ACollapsedTimeStepIsAFailureNotAHang) {
+  TempDir dir;
+  const auto r = run_scenario(tiny_scenario({"scene.tank.column.velocity.0=1e5"}), quiet_options(dir.path()));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.message.find("the flow diverged: the stable time step fell to"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("moves at 100000 m/s"), std::string::npos) << r.message;
+  EXPECT_TRUE(fs::is_regular_file(dir / "failure_particles.h5"));
+  EXPECT_EQ(r.summary.steps, 0);
+}
+
 TEST(RunScenario, UnusableOutputDirectoryIsAnError) {
   TempDir dir;
   std::ofstream(dir / "file") << "not a directory";
