@@ -14,8 +14,10 @@
 
 using namespace inundate;
 
-TEST(StillWaterOverASlope, StaysStillAwayFromTheShoreline) {
-  const double dx = 0.01, H = 0.15, L = 2.0, slope = 0.1, duration = 0.5;
+namespace {
+
+void still_water_over_a_slope(double duration) {
+  const double dx = 0.01, H = 0.15, L = 2.0, slope = 0.1;
   scenarios::Scenario s;
   s.name = "still_slope";
   s.dimension = 2;
@@ -66,3 +68,13 @@ TEST(StillWaterOverASlope, StaysStillAwayFromTheShoreline) {
   EXPECT_LT(interior, 0.005 * c);
   EXPECT_LT(shore, 0.05 * c);
 }
+
+}  // namespace
+
+TEST(StillWaterOverASlope, StaysStillAwayFromTheShoreline) { still_water_over_a_slope(0.5); }
+
+// The same for 3 s fails (measured 2026-12-17): motion starts at the shoreline wedge and grows, 0.14 m/s by
+// t = 1.75 s and 1.1 m/s by 2.5 s, with or without shifting, kernel gradient correction, a larger α or β = 0.9.
+// The same shoreline breakdown stops the Synolakis runup case at t = 3.3 s, before its wave arrives. Disabled
+// until the shoreline is fixed; run it with --gtest_also_run_disabled_tests.
+TEST(StillWaterOverASlope, DISABLED_StaysStillForThreeSeconds) { still_water_over_a_slope(3.0); }
