@@ -8,29 +8,20 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "csv_cells.hpp"
+
 namespace inundate::sim::forcing {
 namespace {
+
+using csv::parse_number;
+using csv::split_cells;
+using csv::trim;
 
 // Index i of the interval [t_i, t_{i+1}] holding t (t inside the samples' range).
 std::size_t interval_of(const std::vector<double>& time, double t) {
   const auto it = std::upper_bound(time.begin(), time.end(), t);
   const std::size_t i = static_cast<std::size_t>(it - time.begin());
   return std::min(i == 0 ? 0 : i - 1, time.size() - 2);
-}
-
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r");
-  if (first == std::string::npos) return "";
-  return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
-}
-
-bool parse_number(const std::string& cell, double& value) {
-  const std::string text = trim(cell);
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && errno == 0 && std::isfinite(value);
 }
 
 std::string format(double v) {
@@ -127,10 +118,7 @@ DisplacementSeries read_displacement_csv(const std::filesystem::path& file, Inte
     ++number;
     const std::string text = trim(line);
     if (text.empty() || text[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(text);
-    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    if (!text.empty() && text.back() == ',') cells.push_back("");
+    const std::vector<std::string> cells = split_cells(text);
     const std::string where = file.string() + ":" + std::to_string(number) + ": ";
     double t = 0.0, x = 0.0;
     const bool numeric = cells.size() >= 1 && parse_number(cells[0], t);

@@ -9,23 +9,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "csv_cells.hpp"
+
 namespace inundate::sim::forcing {
 namespace {
 
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r");
-  if (first == std::string::npos) return "";
-  return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
-}
-
-bool parse_number(const std::string& cell, double& value) {
-  const std::string text = trim(cell);
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && errno == 0 && std::isfinite(value);
-}
+using csv::parse_number;
+using csv::split_cells;
+using csv::trim;
 
 double lerp_at(const std::vector<double>& t, const std::vector<double>& v, double x) {
   if (x <= t.front()) return v.front();
@@ -58,10 +49,7 @@ InflowSeries read_inflow_csv(const std::filesystem::path& file) {
     ++number;
     const std::string text = trim(line);
     if (text.empty() || text[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(text);
-    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    if (text.back() == ',') cells.push_back("");
+    const std::vector<std::string> cells = split_cells(text);
     const std::string where = file.string() + ":" + std::to_string(number) + ": ";
     double first = 0.0;
     const bool numeric = parse_number(cells[0], first);
