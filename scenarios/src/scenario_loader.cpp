@@ -16,6 +16,7 @@
 //     ppe_max_iterations: 1000      # integer >= 1
 //     shifting: true                # bool
 //     shifting_coefficient: 0.2     # >= 0
+//     shifting_scale: flow          # flow | constant
 //     smagorinsky: false            # bool
 //     smagorinsky_cs: 0.12          # >= 0
 //     kernel_gradient_correction: false

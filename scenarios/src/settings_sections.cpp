@@ -13,6 +13,10 @@ Choices<KernelType> kernels() {
   return {{"wendland_c2", KernelType::WendlandC2}, {"cubic_spline", KernelType::CubicSpline}};
 }
 
+Choices<ShiftingScale> shifting_scales() {
+  return {{"flow", ShiftingScale::Flow}, {"constant", ShiftingScale::Constant}};
+}
+
 Choices<GaugeType> gauge_types() {
   return {{"front", GaugeType::Front},
           {"water_level", GaugeType::WaterLevel},
@@ -373,6 +377,7 @@ const Section<SolverSettings>& solver_section() {
           integer_field("ppe_max_iterations", &S::ppe_max_iterations, Range::at_least(1)),
           bool_field("shifting", &S::shifting),
           number_field("shifting_coefficient", &S::shifting_coefficient, Range::non_negative()),
+          choice_field("shifting_scale", &S::shifting_scale, shifting_scales()),
           bool_field("smagorinsky", &S::smagorinsky),
           number_field("smagorinsky_cs", &S::smagorinsky_cs, Range::non_negative()),
           bool_field("kernel_gradient_correction", &S::kernel_gradient_correction),

@@ -19,7 +19,8 @@ namespace {
 struct TankResult {
   double pressure_error = 0.0;          // max |p − ρgd|/(ρgd), d from the top particle row
   double pressure_error_physical = 0.0; // same with d from the initial water level
-  double max_speed = 0.0;
+  double max_speed = 0.0;               // after the last step
+  double max_speed_any = 0.0;           // after any step
   double surface_spread = 0.0;          // highest minus lowest particle of the top row
 };
 
@@ -58,6 +59,7 @@ TankResult run_tank(int dim, double dx, double H, double W, double duration) {
     const sim::StepReport rep = solver.step(p, solver.stable_time_step(p), step++, times);
     t += rep.dt;
     r.max_speed = rep.max_speed;
+    r.max_speed_any = std::max(r.max_speed_any, rep.max_speed);
   }
   double top = -1e300;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -122,4 +124,19 @@ TEST(HydrostaticProjection, TwoD) { check_first_projection(2); }
 TEST(HydrostaticProjection, ThreeD) { check_first_projection(3); }
 
 TEST(HydrostaticTank, TwoDimensionsAfterTwoSeconds) { check(2, 0.025); }
+
+// The same tank held for 14 s (what the Synolakis runup case waits before its wave reaches the beach), with the
+// largest speed of any step. With shifting at constant strength (solver.shifting_scale: constant) it does not
+// hold: 3.8e-3 m/s by 3 s, 0.36 m/s by 5 s, and a particle leaves the tank at 8.5 s (measured 2026-12-17).
+TEST(HydrostaticTank, TwoDimensionsStaysStillForFourteenSeconds) {
+  const double H = 0.5, dx = 0.025;
+  const TankResult r = run_tank(2, dx, H, 0.5, 14.0);
+  const double speed_limit = 0.005 * std::sqrt(9.81 * H);
+  std::printf("[hydrostatic tank 2D, dx=%.3f, 14 s] largest speed over the run %.2e m/s (threshold %.2e); pressure "
+              "error at the end %.4f (threshold 0.03); surface spread %.2e m (threshold %.2e)\n",
+              dx, r.max_speed_any, speed_limit, r.pressure_error, r.surface_spread, 0.5 * dx);
+  EXPECT_LT(r.max_speed_any, speed_limit);
+  EXPECT_LT(r.pressure_error, 0.03);
+  EXPECT_LT(r.surface_spread, 0.5 * dx);
+}
 TEST(HydrostaticTank, ThreeDimensionsCoarseAfterTwoSeconds) { check(3, 0.05); }

@@ -23,6 +23,7 @@ sim::IsphConfig make_isph_config(const scenarios::Scenario& s, const geometry::S
   c.ppe_max_iterations = s.solver.ppe_max_iterations;
   c.shifting = s.solver.shifting;
   c.shifting_coefficient = s.solver.shifting_coefficient;
+  c.shifting_scaled_by_flow = s.solver.shifting_scale == scenarios::ShiftingScale::Flow;
   c.smagorinsky = s.solver.smagorinsky;
   c.smagorinsky_cs = s.solver.smagorinsky_cs;
   c.kernel_gradient_correction = s.solver.kernel_gradient_correction;

@@ -157,7 +157,7 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
     u_new[i] -= grad_p_[i] * scale;
     x_new[i] += u_new[i] * dt;
   }
-  if (config_.shifting) isph::shift_particles(p, x_new, u_new, surface_, Lp, c);
+  if (config_.shifting) isph::shift_particles(p, x_new, u_new, surface_, Lp, c, dt);
   if (constraint_) constraint_(p, x_new, u_new);
 
   // Failure checks before anything is committed.

@@ -5,11 +5,23 @@
 
 namespace inundate::sim::isph {
 
+double shifting_flow_factor(const Particles& p, const std::vector<Vec3>& u, double dt, const StepContext& c) {
+  const auto N = static_cast<std::int64_t>(p.size());
+  double umax2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : umax2)
+  for (std::int64_t i = 0; i < N; ++i)
+    if (p.kind[i] == Kind::Fluid) umax2 = std::max(umax2, norm2(u[i]));
+  return std::min(1.0, std::sqrt(umax2) * dt / (kShiftingRestFraction * c.config.cfl * c.kernel.h()));
+}
+
 void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u,
-                     const std::vector<std::uint8_t>& surface, const std::vector<Mat3>* L, const StepContext& c) {
+                     const std::vector<std::uint8_t>& surface, const std::vector<Mat3>* L, const StepContext& c,
+                     double dt) {
   const auto N = static_cast<std::int64_t>(p.size());
   const double h = c.kernel.h();
-  const double coefficient = c.config.shifting_coefficient * h * h;
+  const double scale = c.config.shifting_scaled_by_flow ? shifting_flow_factor(p, u, dt, c) : 1.0;
+  if (scale == 0.0) return;
+  const double coefficient = c.config.shifting_coefficient * scale * h * h;
   const double max_shift = 0.2 * h;
   std::vector<Vec3> shift(p.size());
 #pragma omp parallel for schedule(static)

@@ -125,7 +125,21 @@ void solid_reaction_forces(const Particles& p, const std::vector<double>& pressu
 
 // Particle shifting (Xu et al. 2009; Lind et al. 2012): δr = −C h² ∇C, |δr| ≤ 0.2h, tangential only near
 // the free surface; velocities follow by the Taylor step u' = u + (δr·∇)u. Acts on fluid particles.
+// C = C_shift, or with config.shifting_scaled_by_flow C_shift × shifting_flow_factor(u, Δt), after Xu et al.
+// (2009), who scale the shift by U_max Δt, the distance the fastest particle moves in the step. At rest the
+// constant form keeps shifting the particles off the lattice that the pressure holds them on: a still tank
+// (2D, 20 layers) reaches 3.8e-3 m/s by 3 s, 0.36 m/s by 5 s and leaves the tank at 8.5 s (measured
+// 2026-12-17); scaled, it stays under 1.7e-3 m/s for 14 s.
 void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u,
-                     const std::vector<std::uint8_t>& surface, const std::vector<Mat3>* L, const StepContext& c);
+                     const std::vector<std::uint8_t>& surface, const std::vector<Mat3>* L, const StepContext& c,
+                     double dt);
+
+// min(1, |u|max Δt / (ε cfl h)) over the fluid particles, ε = kShiftingRestFraction: full strength once the
+// fastest particle covers ε of the CFL distance in a step, fading to none as the water comes to rest. With
+// ε = 1 (Xu's U_max Δt as it stands) Buchner's sensor level moved from 0.523 to 0.80 (0.53 on one thread: that
+// case is chaotic in its level), with ε = 0.1 to 0.61, with a per-particle |u_i| and ε = 0.01 to 0.72; global
+// with ε = 0.01 it stays 0.523 and the dam breaks are unchanged after their first steps.
+inline constexpr double kShiftingRestFraction = 0.01;
+double shifting_flow_factor(const Particles& p, const std::vector<Vec3>& u, double dt, const StepContext& c);
 
 }  // namespace inundate::sim::isph

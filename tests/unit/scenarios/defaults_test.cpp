@@ -31,6 +31,7 @@ TEST(Defaults, MinimalTwoDimensionalScenarioGetsEveryDefault) {
   EXPECT_EQ(scenario.solver.ppe_max_iterations, solver.ppe_max_iterations);
   EXPECT_EQ(scenario.solver.shifting, solver.shifting);
   EXPECT_EQ(scenario.solver.shifting_coefficient, solver.shifting_coefficient);
+  EXPECT_EQ(scenario.solver.shifting_scale, ShiftingScale::Flow);
   EXPECT_EQ(scenario.solver.smagorinsky, solver.smagorinsky);
   EXPECT_EQ(scenario.solver.smagorinsky_cs, solver.smagorinsky_cs);
   EXPECT_EQ(scenario.solver.kernel_gradient_correction, solver.kernel_gradient_correction);

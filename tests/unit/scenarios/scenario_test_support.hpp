@@ -216,6 +216,7 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(s.ppe_max_iterations, t.ppe_max_iterations);
   EXPECT_EQ(s.shifting, t.shifting);
   EXPECT_EQ(s.shifting_coefficient, t.shifting_coefficient);
+  EXPECT_EQ(s.shifting_scale, t.shifting_scale);
   EXPECT_EQ(s.smagorinsky, t.smagorinsky);
   EXPECT_EQ(s.smagorinsky_cs, t.smagorinsky_cs);
   EXPECT_EQ(s.kernel_gradient_correction, t.kernel_gradient_correction);

@@ -219,6 +219,10 @@ struct SceneNode {
 };
 
 enum class KernelType { WendlandC2, CubicSpline };
+// Particle shifting's strength: `Flow` scales C_shift by min(1, |u|max Δt/(0.01 cfl h)) (after Xu et al. 2009's
+// U_max Δt), full once the fastest particle covers 1% of the CFL distance in a step, so that water at rest is not
+// shifted; `Constant` applies C_shift h² ∇C in every step, as METHODS.md writes it.
+enum class ShiftingScale { Flow, Constant };
 
 struct FluidSettings {
   double density = 1000.0;              // kg/m^3
@@ -235,6 +239,7 @@ struct SolverSettings {
   int ppe_max_iterations = 1000;
   bool shifting = true;
   double shifting_coefficient = 0.2;    // C_shift
+  ShiftingScale shifting_scale = ShiftingScale::Flow;
   bool smagorinsky = false;
   double smagorinsky_cs = 0.12;
   bool kernel_gradient_correction = true;  // corrected difference-form pressure gradient (see README)

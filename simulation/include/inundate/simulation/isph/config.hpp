@@ -22,6 +22,8 @@ struct IsphConfig {
 
   bool shifting = true;
   double shifting_coefficient = 0.2;
+  // C_shift × min(1, |u|max Δt/(0.01 cfl h)) instead of C_shift (scenario solver.shifting_scale: flow).
+  bool shifting_scaled_by_flow = true;
   bool smagorinsky = false;
   double smagorinsky_cs = 0.12;
   bool kernel_gradient_correction = true;
