@@ -9,6 +9,7 @@
 
 #include "inundate/simulation/gauges.hpp"
 #include "inundate/simulation/isph/isph_solver.hpp"
+#include "inundate/tools/landing.hpp"
 #include "inundate/tools/solver_setup.hpp"
 
 using namespace inundate;
@@ -52,9 +53,8 @@ bool run(const scenarios::Scenario& s, F each, double* max_volume_error) {
   long step = 0;
   *max_volume_error = 0.0;
   while (t < s.duration * (1 - 1e-12)) {
-    // As `inundate run`: no sliver of a last step (the PPE source scales with 1/Δt²).
-    const double stable = solver.stable_time_step(p), remaining = s.duration - t;
-    const double dt = stable >= remaining ? remaining : (remaining < 2 * stable ? 0.5 * remaining : stable);
+    // As `inundate run`: equal steps to land on the duration (landing.hpp).
+    const double dt = tools::landing_time_step(s.duration - t, solver.stable_time_step(p)).dt;
     sim::StepReport r;
     try {
       r = solver.step(p, dt, step, times);

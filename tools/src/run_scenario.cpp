@@ -28,6 +28,7 @@
 #include "inundate/simulation/neighbours.hpp"
 #include "inundate/tools/gauge_log.hpp"
 #include "inundate/tools/interrupt.hpp"
+#include "inundate/tools/landing.hpp"
 #include "inundate/tools/open_boundaries.hpp"
 #include "inundate/tools/products.hpp"
 #include "inundate/tools/scenario_hash.hpp"
@@ -143,6 +144,7 @@ class Run {
   [[noreturn]] void fail_on_collapsed_time_step(double stable) const;
   void sample_bodies();
   void write_body_meshes();
+  void checkpoint_before_landing();
 
   const scenarios::Scenario& scenario_;
   const RunOptions& options_;
@@ -510,11 +512,10 @@ Status Run::advance() {
     if (!(stable > 0.0) || !std::isfinite(stable))
       throw sim::SimulationFailure("the stable time step is " + g6(stable) + " s (expected a positive number)", {});
     if (stable < dt_floor_) fail_on_collapsed_time_step(stable);
-    // The run ends on `duration` without a sliver of a step: the PPE source scales with 1/Δt², so a tiny last
-    // step would kick the pressure. When less than two stable steps remain, the rest is split in halves.
-    const bool last = stable >= remaining;
-    const bool ending = remaining < 2.0 * stable;
-    const double dt = last ? remaining : (ending ? 0.5 * remaining : stable);
+    // The run lands on `duration` in equal steps, without a short one (landing.hpp).
+    const LandingStep landing = landing_time_step(remaining, stable);
+    const bool last = landing.last, ending = landing.landing;
+    const double dt = landing.dt;
     // A longer run would not take these end steps: the final checkpoint is the state before the first of them.
     if (ending && !resume_point_) {
       resume_point_.emplace(particles_, state_);
@@ -551,7 +552,7 @@ Status Run::advance() {
         write_snapshot();
         while (state_.next_snapshot_time <= state_.time + kSnapshotSlack) state_.next_snapshot_time += si;
       }
-      if (!last && ci > 0 && state_.step % ci == 0) {
+      if (!ending && ci > 0 && state_.step % ci == 0) {
         gauges_.flush();
         steps_.flush();
         if (!debris_.empty()) bodies_log_.flush();
@@ -602,13 +603,19 @@ void Run::finish_completed() {
   gauges_.flush();
   steps_.flush();
   if (!debris_.empty()) bodies_log_.flush();
+  checkpoint_before_landing();
+  write_run_products();
+}
+
+// Once the run is landing on its duration, the checkpoint is the state before the landing steps: a longer run,
+// or this one resumed, takes the steps a straight run would (landing.hpp).
+void Run::checkpoint_before_landing() {
   if (resume_point_)
     sim::io::write_checkpoint(paths_.checkpoint, resume_point_->first, resume_point_->second, hash_,
                               resume_maps_ ? &*resume_maps_ : nullptr, &maps_.state(),
                               resume_bodies_ ? &*resume_bodies_ : nullptr, open_.empty() ? nullptr : &resume_open_);
   else
     checkpoint_now(paths_.checkpoint);
-  write_run_products();
 }
 
 void Run::checkpoint_now(const fs::path& path) {
@@ -643,13 +650,16 @@ void Run::finish_interrupted() {
     gauges_.flush();
     steps_.flush();
     if (!debris_.empty()) bodies_log_.flush();
-    checkpoint_now(paths_.checkpoint);
+    checkpoint_before_landing();
     write_run_products();
   }
   const int sig = interrupt_signal();
   summary_.message = std::string("interrupted") + (sig == SIGTERM ? " by SIGTERM" : sig == SIGINT ? " by SIGINT" : "") +
                      " at t=" + g6(state_.time) + " s, step " + std::to_string(state_.step) + "; " +
-                     paths_.checkpoint.string() + " written: continue with --resume";
+                     paths_.checkpoint.string() + " written" +
+                     (resume_point_ ? " (the state at t=" + g6(resume_point_->second.time) + " s, before the last steps)"
+                                    : std::string()) +
+                     ": continue with --resume";
   progress_.warn(summary_.message);
 }
 

@@ -161,6 +161,9 @@ TEST_F(Restart, ResumeMayChangeOutputIntervals) {
                                                 "outputs.snapshot_interval=0"}),
                                  quiet_options(dir.path()));
   ASSERT_EQ(half.exit_code, 0) << half.message;
+  // The half run's checkpoint is the state before its landing steps (landing.hpp), a little before 0.025 s.
+  const double resumed_from = sim::io::read_checkpoint(dir / "checkpoint.h5").state.time;
+  ASSERT_LT(resumed_from, 0.025);
   auto options = quiet_options(dir.path());
   options.resume = true;
   const auto resumed = run_scenario(tiny_scenario(), options);
@@ -168,9 +171,11 @@ TEST_F(Restart, ResumeMayChangeOutputIntervals) {
   // The particles and gauges are those of the uninterrupted run; only the snapshot series differs.
   expect_same_particles(full_->path() / "checkpoint.h5", dir / "checkpoint.h5", false);
   EXPECT_EQ(read_text(dir / "gauges.csv"), read_text(full_->path() / "gauges.csv"));
-  // t = 0 from the first half, then from the resume on every 0.01 s (0.03, 0.04) and the end.
-  EXPECT_EQ(resumed.summary.snapshots, 4);
-  expect_same_snapshot(full_->path(), static_cast<int>(full_snapshots_) - 1, dir.path(), 3);  // the final states
+  // t = 0 from the first half, then from the resume on every 0.01 s before the end, and the end (0.05 s).
+  int expected = 2;
+  for (int k = 1; k < 5; ++k) expected += 0.01 * k > resumed_from ? 1 : 0;
+  EXPECT_EQ(resumed.summary.snapshots, expected);
+  expect_same_snapshot(full_->path(), static_cast<int>(full_snapshots_) - 1, dir.path(), expected - 1);  // final
 }
 
 TEST_F(Restart, OtherPhysicsIsRefusedAndTouchesNothing) {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "inundate/simulation/io/checkpoint.hpp"
+#include "inundate/tools/landing.hpp"
 #include "inundate/tools/scenario_hash.hpp"
 #include "tools_test_support.hpp"
 
@@ -143,15 +144,15 @@ TEST_F(TinyDamBreak, ResolvedScenarioReadsBack) {
   EXPECT_EQ(scenarios::to_yaml(scenarios::parse_scenario(text, "resolved.yaml")), text);
 }
 
-// The run ends with one shortened step, or two halves when less than two stable steps remain; the final
-// checkpoint is the state before them, since a longer run would not take them.
+// The run lands on its duration in up to kLandingSteps equal steps (landing.hpp); the final checkpoint is the
+// state before them, since a longer run would not take them.
 TEST_F(TinyDamBreak, FinalCheckpointIsTheStateBeforeTheEndSteps) {
   const auto cp = sim::io::read_checkpoint(dir_->path() / "checkpoint.h5");
   EXPECT_EQ(cp.scenario_hash, scenario_hash(tiny_scenario()));
-  EXPECT_GE(cp.state.step, result_->summary.steps - 2);
+  EXPECT_GE(cp.state.step, result_->summary.steps - kLandingSteps);
   EXPECT_LE(cp.state.step, result_->summary.steps - 1);
   EXPECT_LT(cp.state.time, 0.05);
-  EXPECT_GT(cp.state.time, 0.04);
+  EXPECT_GT(cp.state.time, 0.05 - kLandingSteps * result_->summary.dt_max);
   EXPECT_EQ(cp.particles.size(), static_cast<std::size_t>(result_->summary.particles_total));
 }
 
