@@ -66,3 +66,6 @@ endif()
 # The body share of a coupled fluid–body step (plain figures, not Google Benchmark: a step takes seconds).
 add_executable(bench_coupled_bodies ${CMAKE_CURRENT_SOURCE_DIR}/bench/coupled_bodies_bench.cpp)
 target_link_libraries(bench_coupled_bodies PRIVATE inundate_tools)
+# How the one-particle-thick water at a shoreline couples along the slope (a diagnostic; README, "The shoreline").
+add_executable(probe_shoreline_film ${CMAKE_CURRENT_SOURCE_DIR}/bench/shoreline_film_probe.cpp)
+target_link_libraries(probe_shoreline_film PRIVATE inundate_tools)

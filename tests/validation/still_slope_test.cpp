@@ -75,6 +75,10 @@ TEST(StillWaterOverASlope, StaysStillAwayFromTheShoreline) { still_water_over_a_
 
 // The same for 3 s fails (measured 2026-12-17): motion starts at the shoreline wedge and grows, 0.14 m/s by
 // t = 1.75 s and 1.1 m/s by 2.5 s, with or without shifting, kernel gradient correction, a larger α or β = 0.9.
-// The same shoreline breakdown stops the Synolakis runup case at t = 3.3 s, before its wave arrives. Disabled
-// until the shoreline is fixed; run it with --gtest_also_run_disabled_tests.
+// Where the water is one particle thick (x = 1.305–1.395 m here) every particle is on the free surface, held
+// along the slope only by its wall neighbours' mirror pressure; moving one of them along the slope pushes its
+// upper neighbour up the slope and its lower one down it, an antisymmetric coupling (29 1/s², no potential)
+// whose fastest mode grows at √29 = 5.4 1/s. bench/shoreline_film_probe.cpp measures it; README, "The
+// shoreline". The same breakdown stops the Synolakis runup case at t = 3.3 s, before its wave arrives.
+// Disabled until the shoreline is fixed; run it with --gtest_also_run_disabled_tests.
 TEST(StillWaterOverASlope, DISABLED_StaysStillForThreeSeconds) { still_water_over_a_slope(3.0); }
