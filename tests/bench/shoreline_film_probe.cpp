@@ -18,35 +18,11 @@
 #include "inundate/geometry/seed_particles.hpp"
 #include "inundate/simulation/isph/isph_solver.hpp"
 #include "inundate/tools/solver_setup.hpp"
+#include "../validation/still_slope_scene.hpp"
 
 using namespace inundate;
 
 namespace {
-
-scenarios::Scenario still_slope() {
-  const double L = 2.0, slope = 0.1;
-  scenarios::Scenario s;
-  s.name = "shoreline_film_probe";
-  s.dimension = 2;
-  s.dx = 0.01;
-  s.duration = 1.0;
-  s.gravity = {0, -9.81, 0};
-  scenarios::SceneNode tank;
-  tank.type = scenarios::NodeType::Box;
-  tank.box.min = {0, 0, 0};
-  tank.box.max = {L, 0.4, 0};
-  tank.box.hollow = true;
-  tank.box.open_faces = {"ymax"};
-  scenarios::SceneNode beach;
-  beach.type = scenarios::NodeType::Polygon;
-  beach.polygon.vertices = {{0.0, 0.0}, {L, slope * L}, {L, -0.05}, {0.0, -0.05}};
-  scenarios::SceneNode water;
-  water.type = scenarios::NodeType::Water;
-  water.water.min = {0, 0, 0};
-  water.water.max = {L, 0.15, 0};
-  s.scene = {tank, beach, water};
-  return s;
-}
 
 std::size_t index_of(const sim::Particles& p, std::int64_t id) {
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -58,7 +34,7 @@ std::size_t index_of(const sim::Particles& p, std::int64_t id) {
 
 int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 4.0;
-  const scenarios::Scenario s = still_slope();
+  const scenarios::Scenario s = testing::still_slope_scene(1.0);
   const geometry::SeedResult seed = geometry::seed_particles(s);
   const double tx = 1 / std::sqrt(1.01), ty = 0.1 / std::sqrt(1.01);  // along the slope, upwards
 

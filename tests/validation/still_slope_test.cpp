@@ -11,33 +11,15 @@
 #include "inundate/geometry/seed_particles.hpp"
 #include "inundate/simulation/isph/isph_solver.hpp"
 #include "inundate/tools/solver_setup.hpp"
+#include "still_slope_scene.hpp"
 
 using namespace inundate;
 
 namespace {
 
 void still_water_over_a_slope(double duration) {
-  const double dx = 0.01, H = 0.15, L = 2.0, slope = 0.1;
-  scenarios::Scenario s;
-  s.name = "still_slope";
-  s.dimension = 2;
-  s.dx = dx;
-  s.duration = duration;
-  s.gravity = {0, -9.81, 0};
-  scenarios::SceneNode tank;
-  tank.type = scenarios::NodeType::Box;
-  tank.box.min = {0, 0, 0};
-  tank.box.max = {L, 0.4, 0};
-  tank.box.hollow = true;
-  tank.box.open_faces = {"ymax"};
-  scenarios::SceneNode beach;
-  beach.type = scenarios::NodeType::Polygon;
-  beach.polygon.vertices = {{0.0, 0.0}, {L, slope * L}, {L, -0.05}, {0.0, -0.05}};
-  scenarios::SceneNode water;
-  water.type = scenarios::NodeType::Water;
-  water.water.min = {0, 0, 0};
-  water.water.max = {L, H, 0};
-  s.scene = {tank, beach, water};
+  const double dx = inundate::testing::kStillSlopeDx, H = inundate::testing::kStillSlopeDepth, slope = inundate::testing::kStillSlope;
+  const scenarios::Scenario s = inundate::testing::still_slope_scene(duration);
 
   auto seed = geometry::seed_particles(s);
   sim::IsphSolver solver(tools::make_isph_config(s, seed));
