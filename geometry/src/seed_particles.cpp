@@ -352,7 +352,6 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
     frame.domain_lo = city.has_domain ? city.domain_lo : Vec3{-far, -far, -far};
     frame.domain_hi = city.has_domain ? city.domain_hi : Vec3{far, far, far};
     frame.dx = dx;
-    frame.thickness = thickness;
     out.normal_check = check_wall_normals(city.static_meshes, p, frame, 0.9);
   }
   out.bounds_min = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0};

@@ -57,28 +57,22 @@ TEST(Yokosuka, BuildingsPresentNoFluidInsideSolidsNormalsOutward) {
   const sim::Particles& p = c.seed.particles;
   const double dx = 2.0;
 
-  // Every wall normal against the gradient of an independent signed distance field of the solids' union
-  // (re-meshed union surface at dx/2, distance by OpenVDB; geometry/src/city/wall_normal_check.hpp).
+  // Every wall normal against the gradient of the exact signed distance of the solids' union, built independently
+  // of the seeder (CGAL Boolean union, AABB distance; geometry/src/city/wall_normal_check.hpp).
   const geometry::WallNormalCheck& nc = c.seed.normal_check;
   ASSERT_TRUE(nc.done);
-  std::printf("[yokosuka] wall normals: %zu checked against an independent SDF (voxel %.2f m): %zu with "
-              "dot(n, grad phi) < %.2f (threshold 0.1%%; %zu matched the gradient within dx/4 next to an edge, %zu on the "
-              "medial axis with phi rising along n), min dot %.4f, mean %.5f\n",
-              nc.checked, nc.voxel, nc.below, nc.threshold, nc.near_kink, nc.medial, nc.min_dot, nc.mean_dot);
+  std::printf("[yokosuka] wall normals: %zu checked against the exact SDF of the union: %zu with dot(n, grad phi) < "
+              "%.2f (threshold 0; %zu matched the gradient within dx/4 of an edge, %zu between the gradients there), "
+              "min dot %.4f, mean %.5f\n",
+              nc.checked, nc.below, nc.threshold, nc.near_kink, nc.medial, nc.min_dot, nc.mean_dot);
   for (std::size_t k = 0; k < nc.worst.size() && k < 10 && nc.worst_dot[k] < nc.threshold; ++k) {
     const auto& x = p.position[nc.worst[k]];
     const auto& n = p.normal[nc.worst[k]];
     std::printf("  dot %.3f at (%.1f, %.1f, %.1f), normal (%.3f, %.3f, %.3f)\n", nc.worst_dot[k], x.x, x.y, x.z,
                 n.x, n.y, n.z);
   }
-  // The issue asks for none below 0.9. What is left (66 of 80 426 when measured; 70 before the seeder took the
-  // direction to the exact nearest boundary point where its own gradient vanished, 12 of them zero normals) sits in
-  // features under Δx: a row of six small buildings 0.5–2 m apart (local x 143–158, y −181..−132) and the
-  // junctions of the parts of building 7. Exact nearest-boundary normals everywhere at junctions were measured
-  // worse (96): the check's own field rounds concave edges and closes those gaps within its voxel, so two
-  // discretisations of the same geometry disagree there. Asserted: at most 0.1%.
   EXPECT_GT(nc.checked, 50000u);
-  EXPECT_LE(static_cast<double>(nc.below), 1e-3 * static_cast<double>(nc.checked));
+  EXPECT_EQ(nc.below, 0u);
 
   ASSERT_EQ(c.seed.buildings.size(), 13u);
   std::size_t without_walls = 0;
@@ -118,7 +112,7 @@ TEST(Yokosuka, BuildingsPresentNoFluidInsideSolidsNormalsOutward) {
   };
   for (std::size_t q = 0; q < p.size(); ++q)
     if (p.kind[q] != sim::Kind::Fluid) solid.insert(cell(p.position[q]));
-  std::size_t walls = 0, outward_blocked = 0, foot_blocked = 0, inward_empty = 0, ground_checked = 0, ground_off = 0;
+  std::size_t walls = 0, outward_blocked = 0, foot_blocked = 0, gap_blocked = 0, inward_empty = 0, ground_checked = 0, ground_off = 0;
   const sim::Vec3 up_slope = sim::Vec3{0.02, 0, 1} / std::sqrt(1 + 0.02 * 0.02);  // the ground's normal
   for (std::size_t q = 0; q < p.size(); ++q) {
     if (p.kind[q] != sim::Kind::Wall) continue;
@@ -127,9 +121,9 @@ TEST(Yokosuka, BuildingsPresentNoFluidInsideSolidsNormalsOutward) {
     // Domain walls face inwards; the side walls of the box are not the city's solids.
     if (x.x < -170 || x.x > 430 || x.y < -200 || x.y > 200) continue;
     ++walls;
-    // At a building's foot (the concave edge where its walls meet the ground), the union's distance field
-    // is min(φ) of the parts, whose gradient inside is the nearer part's face normal, not the diagonal of
-    // the edge (see level_set.cpp): counted apart, not failed.
+    // At a building's foot (the concave edge where its walls meet the ground) the exact normal inside is the
+    // nearer face's, not the diagonal of the edge, and two steps along it may meet the other face's layers:
+    // counted apart, not failed.
     bool at_foot = false;
     for (const auto& b : c.seed.buildings)
       if (!b.footprint.empty() && x.z < ground(x.x) + 1.5 * dx && x.z > ground(x.x) - 2.5 * dx) {
@@ -142,9 +136,21 @@ TEST(Yokosuka, BuildingsPresentNoFluidInsideSolidsNormalsOutward) {
         }
         at_foot = at_foot || edge < 1.5 * dx || inside_ring(ring, x.x, x.y);
       }
+    // Two steps along the normal may also cross a gap between buildings narrower than that (the normal, exact,
+    // faces the gap): the ray passes through open air (above the ground, outside every footprint) on the way.
+    auto in_open_air = [&](const sim::Vec3& y) {
+      if (y.z < ground(y.x)) return false;
+      for (const auto& b : c.seed.buildings)
+        if (!b.footprint.empty() && y.z < b.roof && inside_ring(b.footprint.front(), y.x, y.y)) return false;
+      return true;
+    };
+    bool across_gap = false;
+    for (int k = 1; k < 20 && !across_gap; ++k) across_gap = in_open_air(x + n * (0.1 * k * dx));
     if (solid.count(cell(x + n * (2 * dx)))) {
       if (at_foot) {
         ++foot_blocked;
+      } else if (across_gap) {
+        ++gap_blocked;
       } else {
         if (std::getenv("INUNDATE_DEBUG"))
           std::printf("blocked: x %.1f %.1f %.1f n %.3f %.3f %.3f ground %.2f\n", x.x, x.y, x.z, n.x, n.y, n.z,
@@ -164,10 +170,11 @@ TEST(Yokosuka, BuildingsPresentNoFluidInsideSolidsNormalsOutward) {
     }
   }
   std::printf("[yokosuka] %zu wall particles of the city's solids: %zu with a solid particle two steps along the "
-              "normal (threshold 0.5%%), %zu more at a building's foot (not asserted); %zu with no solid one or two "
+              "normal (threshold 0.5%%), %zu more at a building's foot and %zu across a gap narrower than 2 dx (not "
+              "asserted); %zu with no solid one or two "
               "steps against it (thin parts, threshold 0.1%%); ground normals: %zu of %zu off the plane's normal by "
               "more than dot 0.9 (threshold 0)\n",
-              walls, outward_blocked, foot_blocked, inward_empty, ground_off, ground_checked);
+              walls, outward_blocked, foot_blocked, gap_blocked, inward_empty, ground_off, ground_checked);
   EXPECT_LT(static_cast<double>(outward_blocked), 5e-3 * static_cast<double>(walls));
   EXPECT_LT(static_cast<double>(inward_empty), 1e-3 * static_cast<double>(walls));
   EXPECT_GT(ground_checked, 1000u);

@@ -218,10 +218,10 @@ std::vector<std::string> describe_case(const PreparedCase& prepared) {
   const geometry::WallNormalCheck& nc = seed.normal_check;
   if (nc.done) {
     std::snprintf(text, sizeof text,
-                  "  wall normals of the city's solids: %zu checked against an independent SDF (voxel %.3g m): %zu "
-                  "with dot(n, grad phi) < %.2f (%zu matched within dx/4 of an edge, %zu on the medial axis), min %.3f, "
-                  "mean %.4f",
-                  nc.checked, nc.voxel, nc.below, nc.threshold, nc.near_kink, nc.medial, nc.min_dot, nc.mean_dot);
+                  "  wall normals of the city's solids: %zu checked against the exact signed distance of their union: "
+                  "%zu with dot(n, grad phi) < %.2f (%zu matched the gradient within dx/4 of an edge, %zu between the "
+                  "gradients there), min %.3f, mean %.4f",
+                  nc.checked, nc.below, nc.threshold, nc.near_kink, nc.medial, nc.min_dot, nc.mean_dot);
     lines.push_back(text);
   }
   return lines;

@@ -375,7 +375,6 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
     solid->lattice_dx = dx;
     solid->search_radius = thickness;
     if (pointers.size() > 1) solid->union_surface = std::make_shared<const UnionSurface>(pointers);
-    solid->closing = 0.5 * dx;
     scene.solids.push_back(std::move(solid));
     if (options.check_normals) scene.static_meshes = std::move(meshes);
   }

@@ -93,16 +93,6 @@ int LevelSet::parts_below(const sim::Vec3& x, double below, int enough) const {
   return count;
 }
 
-bool LevelSet::inside_part_other_than(const sim::Vec3& x, int a, int b) const {
-  const openvdb::Vec3d world(x.x, x.y, x.z);
-  for (std::size_t k = 0; k < impl_->parts.size(); ++k) {
-    if (static_cast<int>(k) == a || static_cast<int>(k) == b || !impl_->part_bounds[k].isInside(world)) continue;
-    const openvdb::Vec3d index = impl_->parts[k]->transform().worldToIndex(world);
-    if (openvdb::tools::BoxSampler::sample(impl_->part_accessors[k], index) < 0) return true;
-  }
-  return false;
-}
-
 LevelSet::~LevelSet() = default;
 LevelSet::LevelSet(LevelSet&&) noexcept = default;
 LevelSet& LevelSet::operator=(LevelSet&&) noexcept = default;

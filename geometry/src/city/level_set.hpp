@@ -23,9 +23,6 @@ class LevelSet {
   double distance(const sim::Vec3& x) const;
   // How many parts have φ(x) < `below` (stops counting at `enough`).
   int parts_below(const sim::Vec3& x, double below, int enough) const;
-  // Whether x is inside (φ < 0) a part other than `a` and `b` (part k: the k-th non-empty mesh; none when the
-  // level set was made of one mesh).
-  bool inside_part_other_than(const sim::Vec3& x, int a, int b) const;
   bool empty() const;
   // Bounds of the voxels inside the solids (world units); false when there are none.
   bool interior_bounds(sim::Vec3& lo, sim::Vec3& hi) const;

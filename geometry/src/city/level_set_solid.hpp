@@ -112,14 +112,12 @@ struct LevelSetSolid final : Solid {
     return depth;
   }
   Vec3 outward_normal(const Vec3& x, double e, int dim) const override {
-    if (const auto j = junction(x)) {
-      if (sim::norm(j->normal) > 0.5) return j->normal;
-      // No gradient from the lattice search: x outside (a lattice site of the outer layer) is its own best exterior
-      // point, the probes tie, and its fallback direction best_y − x is zero (12 such normals were (0, 0, 0) on
-      // Yokosuka, between buildings less than Δx apart).
-      if (const auto n = nearest_boundary_direction(x)) return *n;
-      return j->normal;
-    }
+    // 3D, several parts: the exact gradient of the union's signed distance, from the nearest point of the union's
+    // boundary on the parts' own faces. min(φ) of the level sets, sampled at Δx, rounds edges and reads hidden faces
+    // near junctions; the exact direction does neither (checked against an independent exact union by
+    // wall_normal_check.hpp: on Yokosuka every wall normal within 0.9 of it, against 672 below before).
+    if (const auto n = nearest_boundary_direction(x)) return *n;
+    if (const auto j = junction(x)) return j->normal;
     Vec3 n{};  // ∇φ of the union by central differences
     for (int d = 0; d < dim; ++d) {
       Vec3 a = x, b = x;
@@ -128,38 +126,35 @@ struct LevelSetSolid final : Solid {
       n[d] = (distance(a) - distance(b)) / (2 * e);
     }
     const double nn = sim::norm(n);
-    // |∇φ| < ½: the stencil straddles the medial axis (the middle of a part about one spacing thin), where the
-    // differences cancel; any direction to a nearest boundary point is a gradient there (Clarke's generalised
-    // gradient of the distance function), so take that one.
-    if (nn < 0.5) {
-      if (const auto m = nearest_boundary_direction(x)) return *m;
-    }
     return nn > 0 ? n / nn : n;
   }
 
-  // The direction from x to its nearest point of the union's boundary (x inside; away from it, x outside), exact on
-  // the parts' faces (union_surface.hpp): the gradient of the union's signed distance, ±(p − x)/|p − x|. 3D only.
+  // ∇φ of the union at x, exactly: the direction from x to its nearest point p of the union's boundary (x inside),
+  // or from p to x (x outside), inside decided exactly on the parts' faces; on the boundary itself, the outward
+  // direction there. 3D with a union surface only (else nullopt; also when no boundary is within the layers).
   std::optional<Vec3> nearest_boundary_direction(const Vec3& x) const {
     if (!union_surface || dimension_ != 3) return std::nullopt;
-    const auto p = nearest_boundary(x, search_radius + lattice_dx);
-    if (!p || p->distance < 1e-6 * lattice_dx) return std::nullopt;
-    const Vec3 m = contains(x) ? p->point - x : x - p->point;
+    // A small search first (the level set's |φ| plus a spacing), the whole layer only when that finds nothing:
+    // the first visible point within the small radius is the nearest of all.
+    const double full = search_radius + lattice_dx, small = std::abs(distance(x)) + lattice_dx;
+    auto p = small < full ? nearest_boundary(x, small) : std::nullopt;
+    if (!p) p = nearest_boundary(x, full);
+    if (!p) return std::nullopt;
+    if (p->distance < 1e-6 * lattice_dx) return p->out;
+    const Vec3 m = union_surface->inside(x) ? p->point - x : x - p->point;
     return m / sim::norm(m);
   }
-  // A boundary point is hidden where another part lies in front of it, within `closing` along its outward
-  // direction: gaps between parts narrower than that are closed, as the level set (sampled at Δx) closes them
-  // and no lattice row fits in them. Sampled every tenth of a spacing.
+  // A point of a part's face is on the union's boundary unless it lies inside another part: just in front of it
+  // (a thousandth of a spacing along its outward direction) is then inside that part, tested exactly. Gaps
+  // between parts stay open however narrow, as the data have them.
   std::optional<UnionSurface::Nearest> nearest_boundary(const Vec3& y, double radius) const {
-    const double step = 0.1 * lattice_dx;
-    const auto hidden = [this, step](const Vec3& q, const Vec3& out, int a, int b) {
-      for (double t = step; t <= closing + 1e-9 * lattice_dx; t += step)
-        if (set_.inside_part_other_than(q + out * t, a, b)) return true;
-      return false;
+    const double t = 1e-3 * lattice_dx;
+    const auto hidden = [this, t](const Vec3& q, const Vec3& out, int a, int b) {
+      return union_surface->inside_part_other_than(q + out * t, a, b);
     };
     return union_surface->nearest_boundary_point(y, radius, hidden);
   }
   std::shared_ptr<const UnionSurface> union_surface;  // the parts' faces (city solids, 3D; null: none)
-  double closing = 0.0;  // gaps between parts narrower than this count as closed (nearest_boundary)
   double surface_tolerance = 0.0;
   double lattice_dx = 0.0;      // > 0: correct depths inside two parts (junction())
   double search_radius = 0.0;   // the deepest depth that matters (the solid layer thickness)

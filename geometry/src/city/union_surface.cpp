@@ -5,10 +5,14 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <memory>
 
 namespace inundate::geometry {
 namespace {
@@ -18,6 +22,8 @@ using Triangles = std::vector<K::Triangle_3>;
 using Segments = std::vector<K::Segment_3>;
 using TriangleTree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>>>;
 using SegmentTree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_segment_primitive<K, Segments::const_iterator>>>;
+using PartMesh = CGAL::Surface_mesh<K::Point_3>;
+using Side = CGAL::Side_of_triangle_mesh<PartMesh, K>;
 using sim::Vec3;
 
 Vec3 vec(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
@@ -123,6 +129,10 @@ struct UnionSurface::Impl {
   std::vector<std::array<int, 2>> segment_parts;
   std::vector<Vec3> segment_out;  // unit: between the two faces' outward normals, into the exterior wedge
   SegmentTree segment_tree;
+  // Each part as a face graph, for the exact inside test, with its bounding box.
+  std::vector<std::unique_ptr<PartMesh>> part_meshes;
+  std::vector<std::unique_ptr<Side>> part_sides;
+  std::vector<CGAL::Bbox_3> part_boxes;
 };
 
 UnionSurface::UnionSurface(const std::vector<const TriangleMesh*>& parts) : impl_(std::make_unique<Impl>()) {
@@ -143,6 +153,19 @@ UnionSurface::UnionSurface(const std::vector<const TriangleMesh*>& parts) : impl
       m.triangles.emplace_back(point(va), point(vb), point(vc));
       m.triangle_part.push_back(part);
       m.triangle_normal.push_back(n * (orientation / nn));
+    }
+    {
+      std::vector<K::Point_3> points;
+      for (const auto& v : mesh->vertices) points.emplace_back(v[0], v[1], v[2]);
+      std::vector<std::vector<std::size_t>> faces;
+      for (const auto& t : mesh->triangles) faces.push_back({t[0], t[1], t[2]});
+      auto pm = std::make_unique<PartMesh>();
+      CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, *pm);
+      CGAL::Bbox_3 box;
+      for (const auto& q : points) box += q.bbox();
+      m.part_boxes.push_back(box);
+      m.part_sides.push_back(std::make_unique<Side>(*pm));
+      m.part_meshes.push_back(std::move(pm));
     }
     if (mesh->triangles.size() > largest_size) {
       largest_size = mesh->triangles.size();
@@ -194,6 +217,18 @@ UnionSurface& UnionSurface::operator=(UnionSurface&&) noexcept = default;
 
 std::size_t UnionSurface::crossing_segments() const { return impl_->segments.size(); }
 
+bool UnionSurface::inside_part_other_than(const Vec3& x, int a, int b) const {
+  const Impl& m = *impl_;
+  const K::Point_3 q = point(x);
+  for (std::size_t k = 0; k < m.part_sides.size(); ++k) {
+    if (static_cast<int>(k) == a || static_cast<int>(k) == b) continue;
+    const CGAL::Bbox_3& b = m.part_boxes[k];
+    if (x.x < b.xmin() || x.x > b.xmax() || x.y < b.ymin() || x.y > b.ymax() || x.z < b.zmin() || x.z > b.zmax()) continue;
+    if ((*m.part_sides[k])(q) == CGAL::ON_BOUNDED_SIDE) return true;
+  }
+  return false;
+}
+
 std::optional<UnionSurface::Nearest> UnionSurface::nearest_boundary_point(const Vec3& x, double radius,
                                                                           const Hidden& hidden) const {
   const Impl& m = *impl_;
@@ -226,7 +261,7 @@ std::optional<UnionSurface::Nearest> UnionSurface::nearest_boundary_point(const 
   }
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& u, const Candidate& v) { return u.d2 < v.d2; });
   for (const Candidate& c : candidates)
-    if (!hidden(c.p, c.out, c.a, c.b)) return Nearest{c.p, std::sqrt(c.d2)};
+    if (!hidden(c.p, c.out, c.a, c.b)) return Nearest{c.p, std::sqrt(c.d2), c.out};
   return std::nullopt;
 }
 

@@ -33,8 +33,13 @@ class UnionSurface {
   struct Nearest {
     sim::Vec3 point;
     double distance;
+    sim::Vec3 out;  // the outward direction there (its face's normal, or between the two faces' where they cross)
   };
   std::optional<Nearest> nearest_boundary_point(const sim::Vec3& x, double radius, const Hidden& hidden) const;
+  // Whether x lies inside a part (exactly, by ray parity on the part's own faces; CGAL::Side_of_triangle_mesh).
+  bool inside(const sim::Vec3& x) const { return inside_part_other_than(x, -1, -1); }
+  // The same for the parts other than `a` and `b`.
+  bool inside_part_other_than(const sim::Vec3& x, int a, int b) const;
   std::size_t crossing_segments() const;  // the curves where two parts' faces cross, as segments
 
  private:

@@ -43,18 +43,18 @@ struct SeedOptions {
   bool check_normals = false;                      // fill SeedResult::normal_check (city scenes)
 };
 
-// The wall normals of the city's solids against an independent signed distance field of their union (see
-// check_wall_normals in geometry/src/city/wall_normal_check.hpp): for every wall particle inside the
-// domain, dot(n, ∇φ/|∇φ|) with ∇φ by central differences of step Δx/2; next to a kink of φ (edges, corners,
-// the middle of thin parts) the gradient within Δx/4 that matches best.
+// The wall normals of the city's solids against the exact signed distance of their union, computed
+// independently of the seeder (check_wall_normals in geometry/src/city/wall_normal_check.hpp): for every wall
+// particle inside the domain, dot(n, ∇φ) with ∇φ the direction from the union's nearest boundary point; next to a
+// kink of φ (edges, corners, the middle of thin parts) the best match among the gradients within Δx/4.
 struct WallNormalCheck {
   bool done = false;
   double threshold = 0.9;
-  double voxel = 0;          // the independent field's voxel size (Δx/2)
   std::size_t checked = 0;   // wall particles of the city's solids inside the domain
   std::size_t below = 0;     // with dot < threshold
-  std::size_t near_kink = 0; // of the checked: matched the gradient within Δx/4, not at the particle (edges)
-  std::size_t medial = 0;    // of the checked: on a kink (no gradient at x; medial axis); φ rises along n
+  std::size_t near_kink = 0; // of the checked: matched the gradient at a point within Δx/4, not at the particle
+  std::size_t medial = 0;    // of the checked: matched a direction between the gradients within Δx/4 (an edge's
+                             // or a corner's generalised gradient)
   double min_dot = 1.0;
   double mean_dot = 1.0;
   std::vector<std::size_t> worst;  // particle indices, lowest dot first (at most 20)
