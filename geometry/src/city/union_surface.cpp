@@ -238,6 +238,16 @@ std::optional<UnionSurface::Nearest> UnionSurface::nearest_boundary_point(const 
     int a, b;
     Vec3 out;
   };
+  // Fast path: the nearest point of all the faces (the tree's distance query), when it is not hidden. No
+  // candidate can be nearer: a crossing curve lies on faces too.
+  if (!m.triangles.empty()) {
+    const auto [q, it] = m.triangle_tree.closest_point_and_primitive(point(x));
+    const std::size_t i = static_cast<std::size_t>(it - m.triangles.cbegin());
+    const Vec3 p = vec(q);
+    const double d = sim::norm(p - x);
+    if (d > radius) return std::nullopt;
+    if (!hidden(p, m.triangle_normal[i], m.triangle_part[i], -1)) return Nearest{p, d, m.triangle_normal[i]};
+  }
   std::vector<Candidate> candidates;
   const CGAL::Bbox_3 box(x.x - radius, x.y - radius, x.z - radius, x.x + radius, x.y + radius, x.z + radius);
   const double r2 = radius * radius;

@@ -153,7 +153,9 @@ WallNormalCheck check_wall_normals(const std::vector<TriangleMesh>& meshes, cons
     const sim::Vec3& n = p.normal[i];
     bool inside = true;
     for (int d = 0; d < dim - 1; ++d) inside = inside && x[d] >= frame.domain_lo[d] && x[d] <= frame.domain_hi[d];
-    if (!inside || sample(x) > reach) continue;
+    // The city's wall particles: inside the union, or in the outer layer the seeder adds at lattice sites within
+    // Δx/2 outside a face (by its own level set, so allow a spacing). Walls of the domain lie outside it.
+    if (!inside || sample(x) > frame.dx) continue;
     ++out.checked;
     double d = unit_dot(gradient(x), n);
     if (d < threshold) {

@@ -20,7 +20,7 @@ struct NormalCheckFrame {
   double dx = 0;
 };
 
-// Fills every field of WallNormalCheck (threshold as given). Wall particles farther than Δx/4 outside the
+// Fills every field of WallNormalCheck (threshold as given). Wall particles farther than Δx outside the
 // union (walls of other solids inside the domain) are not checked. Throws std::runtime_error when a part is
 // not closed or the union is not a closed 2-manifold.
 WallNormalCheck check_wall_normals(const std::vector<TriangleMesh>& meshes, const sim::Particles& particles,
