@@ -47,6 +47,7 @@ endforeach()
 # Validation report (not a test): prints every validation error of the foundation issue against its threshold.
 add_executable(validation_report ${CMAKE_CURRENT_SOURCE_DIR}/report/validation_report.cpp)
 target_link_libraries(validation_report PRIVATE inundate_tools)
+target_compile_definitions(validation_report PRIVATE INUNDATE_TEST_DATA="${INUNDATE_TEST_DATA}")
 
 # The city-data tests check results against GDAL/OGR directly (PROJ transformations, raw raster reads).
 if(TARGET unit_geometry)

@@ -6,7 +6,8 @@
 // along-slope accelerations of it and its neighbours: a_k = Σ K_kj s_j. A coupling with K_{j+1,j} = −K_{j−1,j}
 // (antisymmetric) has no potential energy; for F_i = c (s_{i−1} − s_{i+1}) + k s_i the modes s ∝ e^{iθi} grow
 // at Im √(−k + 2ic sin θ), largest at θ = π/2. Then it runs the case for `seconds` (argument 1, default 4) and
-// prints the largest speed each 0.5 s, whose growth rate can be compared with the prediction (it also holds
+// prints the largest speed and where it is every `report` seconds (argument 2, default 0.5), whose growth rate
+// can be compared with the prediction (it also holds
 // the other shoreline disturbances of README "The shoreline", so it grows faster and sooner than the film mode alone).
 #include <algorithm>
 #include <cmath>
@@ -88,7 +89,8 @@ int main(int argc, char** argv) {
   sim::IsphSolver solver(tools::make_isph_config(s, seed));
   sim::Particles p = seed.particles;
   sim::PhaseTimes times;
-  double t = 0.0, next = 0.5;
+  const double report = argc > 2 ? std::atof(argv[2]) : 0.5;  // seconds between the speed reports
+  double t = 0.0, next = report;
   std::int64_t step = 0;
   double previous = 0.0;
   std::fflush(stdout);
@@ -101,12 +103,14 @@ int main(int argc, char** argv) {
     }
     if (t >= next) {
       double umax = 0.0;
+      std::size_t fastest = 0;
       for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.kind[i] == sim::Kind::Fluid) umax = std::max(umax, sim::norm(p.velocity[i]));
-      std::printf("t = %.1f s: largest speed %.2e m/s%s", t, umax, previous > 0 ? "" : "\n");
-      if (previous > 0) std::printf(" (growth %.2f 1/s over the last 0.5 s)\n", std::log(umax / previous) / 0.5);
+        if (p.kind[i] == sim::Kind::Fluid && sim::norm(p.velocity[i]) > umax) umax = sim::norm(p.velocity[i]), fastest = i;
+      std::printf("t = %.2f s: largest speed %.2e m/s at (%.3f, %.3f)%s", t, umax, p.position[fastest].x,
+                  p.position[fastest].y, previous > 0 ? "" : "\n");
+      if (previous > 0) std::printf(" (growth %.2f 1/s since the last report)\n", std::log(umax / previous) / report);
       previous = umax;
-      next += 0.5;
+      next += report;
       std::fflush(stdout);
     }
   }

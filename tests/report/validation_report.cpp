@@ -11,6 +11,7 @@
 #include "inundate/simulation/isph/isph_solver.hpp"
 #include "inundate/tools/landing.hpp"
 #include "inundate/tools/solver_setup.hpp"
+#include "../validation/reference_data.hpp"
 
 using namespace inundate;
 
@@ -101,8 +102,6 @@ double martin_moyce(int per_a) {
   const double a = 0.1, scale = std::sqrt(2 * 9.81 / a);
   scenarios::Scenario s = base(a / per_a, 2.6 / scale);
   s.scene = {tank(6 * a, 3 * a), water(a, 2 * a)};
-  const double Tref[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.83, 1.98, 2.20, 2.32, 2.51};
-  const double Zref[] = {1.11, 1.22, 1.44, 1.67, 1.89, 2.11, 2.33, 2.56, 2.78, 3.00};
   std::vector<double> T, Z;
   std::unique_ptr<sim::GaugeSampler> g;
   double verr = 0;
@@ -116,13 +115,10 @@ double martin_moyce(int per_a) {
     T.push_back(t * scale);
     Z.push_back(g->sample(p, solver.neighbours())[0] / a);
   }, &verr);
+  // Every point of Martin & Moyce's Table 2 (tests/data, block MM_T2) with T <= 2.5, as the test compares them.
   double worst = 0;
-  for (int k = 0; k < 10; ++k) {
-    std::size_t i = 0;
-    while (i + 2 < T.size() && T[i + 1] < Tref[k]) ++i;
-    const double z = Z[i] + (Z[i + 1] - Z[i]) * (Tref[k] - T[i]) / (T[i + 1] - T[i]);
-    worst = std::max(worst, std::abs(z - Zref[k]) / Zref[k]);
-  }
+  for (const testing::Point& q : testing::reference_block("martin_moyce_1952_dambreak.csv", "MM_T2"))
+    if (q.x <= 2.5) worst = std::max(worst, std::abs(testing::interpolate(T, Z, q.x) - q.y) / q.y);
   std::printf("martin_moyce a/dx=%d: max relative front error for T <= 2.5: %.4f (threshold 0.10); "
               "largest mean interior number-density error %.4f (threshold 0.01)\n", per_a, worst, verr);
   return worst;
@@ -133,8 +129,8 @@ void buchner(double dx) {
   scenarios::Scenario s = base(dx, 6.0 / scale);
   s.scene = {tank(3.22, 1.8), water(1.2, H)};
   std::unique_ptr<sim::GaugeSampler> g;
-  double verr = 0, impact = -1, level = 0;
-  int nlevel = 0;
+  double verr = 0;
+  std::vector<testing::Point> simulated;
   run(s, [&](double t, const sim::IsphSolver& solver, const sim::Particles& p, const sim::StepReport&) {
     if (!g) {
       sim::GaugeDefinition d;
@@ -144,18 +140,16 @@ void buchner(double dx) {
       g = std::make_unique<sim::GaugeSampler>(std::vector<sim::GaugeDefinition>{d}, solver.kernel(), s.dx);
     }
     const double pn = g->sample(p, solver.neighbours())[0] / (1000 * 9.81 * H);
-    const double T = t * scale;
-    if (impact < 0 && std::isfinite(pn) && pn > 0.1) impact = T;
-    if (T >= 3.0 && T <= 5.5 && std::isfinite(pn)) {
-      level += pn;
-      ++nlevel;
-    }
+    simulated.push_back({t * scale, std::isfinite(pn) ? pn : 0.0});  // no water at the sensor yet: zero
   }, &verr);
-  // Measurement (Buchner 2002 via TrixiParticles): p/(ρgH) crosses 0.1 at T ≈ 2.48; mean over T ∈ [3, 5.5] ≈ 0.55.
-  std::printf("buchner dx=%.3f: P1 impact time T=%.3f (measured 2.48, error %.3f, threshold 0.10); "
-              "mean p/(rho g H) on T in [3,5.5] %.3f (measured 0.55, error %.3f, threshold 0.20)\n",
-              dx, impact, std::abs(impact - 2.48) / 2.48, nlevel ? level / nlevel : NAN,
-              std::abs(level / std::max(nlevel, 1) - 0.55) / 0.55);
+  // The measurement, read and reduced as BuchnerDamBreak does (tests/data, block Buchner2002_P1).
+  const auto measured = testing::reference_block("buchner2002_dambreak2d_wall_pressure.csv", "Buchner2002_P1");
+  const double t_ref = testing::buchner_impact_time(measured), t_sim = testing::buchner_impact_time(simulated);
+  const double l_ref = testing::buchner_level(measured), l_sim = testing::buchner_level(simulated);
+  std::printf("buchner dx=%.3f: P1 impact time T=%.3f (measured %.3f, error %.3f, threshold 0.10); "
+              "mean p/(rho g H) on T in [3,5.5] %.3f (measured %.3f, error %.3f, threshold 0.20); "
+              "largest mean interior number-density error %.4f (threshold 0.01)\n",
+              dx, t_sim, t_ref, std::abs(t_sim - t_ref) / t_ref, l_sim, l_ref, std::abs(l_sim - l_ref) / l_ref, verr);
 }
 
 }  // namespace

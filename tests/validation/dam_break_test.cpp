@@ -14,38 +14,19 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "inundate/scenarios/scenario_loader.hpp"
 #include "inundate/tools/run_scenario.hpp"
+#include "reference_data.hpp"
 
 using namespace inundate;
+using inundate::testing::interpolate;
+using inundate::testing::Point;
+using inundate::testing::reference_block;
 
 namespace {
-
-struct Point {
-  double x, y;
-};
-
-// Rows of one block of a reference file: `block,<x>,<y>` or `block,quantity,<x>,<y>` (comment lines start with #).
-std::vector<Point> reference_block(const std::string& file, const std::string& block) {
-  std::ifstream in(std::string(INUNDATE_TEST_DATA) + "/" + file);
-  EXPECT_TRUE(in.good()) << file;
-  std::vector<Point> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind(block + ",", 0) != 0) continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    out.push_back({std::stod(cells[cells.size() - 2]), std::stod(cells.back())});
-  }
-  EXPECT_FALSE(out.empty()) << block << " in " << file;
-  return out;
-}
 
 std::filesystem::path fresh_dir(const std::string& name) {
   auto d = std::filesystem::temp_directory_path() / ("inundate_validation_" + name + "_" + std::to_string(::getpid()));
@@ -98,12 +79,6 @@ std::vector<std::vector<std::array<double, 3>>> fluid_snapshots(const std::files
   return out;
 }
 
-double interpolate(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
-  for (std::size_t i = 0; i + 1 < xs.size(); ++i)
-    if (xs[i] <= x && x <= xs[i + 1]) return ys[i] + (ys[i + 1] - ys[i]) * (x - xs[i]) / (xs[i + 1] - xs[i]);
-  return NAN;
-}
-
 }  // namespace
 
 TEST(BuchnerDamBreak, SensorP1ImpactTimeAndPressureLevel) {
@@ -127,29 +102,13 @@ scene:
   ASSERT_FALSE(r.gauge_rows.empty());
   const auto measured = reference_block("buchner2002_dambreak2d_wall_pressure.csv", "Buchner2002_P1");
   // Impact: the first time p/(ρgH) exceeds 0.1. Level: the mean over T in [3, 5.5].
-  auto impact_of = [](const std::vector<Point>& s) -> double {
-    for (std::size_t i = 1; i < s.size(); ++i)
-      if (s[i].y > 0.1 && s[i - 1].y <= 0.1)
-        return s[i - 1].x + (s[i].x - s[i - 1].x) * (0.1 - s[i - 1].y) / (s[i].y - s[i - 1].y);
-    return NAN;
-  };
-  auto level_of = [](const std::vector<Point>& s) -> double {
-    double sum = 0.0;
-    int n = 0;
-    for (const Point& q : s)
-      if (q.x >= 3.0 && q.x <= 5.5 && std::isfinite(q.y)) {
-        sum += q.y;
-        ++n;
-      }
-    return n ? sum / n : NAN;
-  };
   std::vector<Point> simulated;
   for (const auto& row : r.gauge_rows) simulated.push_back({row[0] * scale, row[1] / rho_g_h});
   // Before the water arrives the gauge has nothing to average (NaN): treat as zero pressure.
   for (Point& q : simulated)
     if (!std::isfinite(q.y)) q.y = 0.0;
-  const double t_ref = impact_of(measured), t_sim = impact_of(simulated);
-  const double l_ref = level_of(measured), l_sim = level_of(simulated);
+  const double t_ref = inundate::testing::buchner_impact_time(measured), t_sim = inundate::testing::buchner_impact_time(simulated);
+  const double l_ref = inundate::testing::buchner_level(measured), l_sim = inundate::testing::buchner_level(simulated);
   const double e_t = std::abs(t_sim - t_ref) / t_ref, e_l = std::abs(l_sim - l_ref) / l_ref;
   std::printf("[Buchner P1, dx=0.02] impact T: %.3f vs %.3f measured, error %.3f (threshold 0.10); "
               "level p/(rho g H) on T in [3, 5.5]: %.3f vs %.3f, error %.3f (threshold 0.20)\n",
