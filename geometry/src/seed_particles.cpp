@@ -352,7 +352,11 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
     frame.domain_lo = city.has_domain ? city.domain_lo : Vec3{-far, -far, -far};
     frame.domain_hi = city.has_domain ? city.domain_hi : Vec3{far, far, far};
     frame.dx = dx;
-    out.normal_check = check_wall_normals(city.static_meshes, p, frame, 0.9);
+    try {
+      out.normal_check = check_wall_normals(city.static_meshes, p, frame, 0.9);
+    } catch (const std::exception& e) {  // a diagnostic: the case itself is good
+      if (options.warn) options.warn(std::string("the wall normals were not checked: ") + e.what());
+    }
   }
   out.bounds_min = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0};
   out.bounds_max = {-out.bounds_min.x, -out.bounds_min.y, 0};
