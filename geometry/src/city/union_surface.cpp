@@ -222,8 +222,10 @@ bool UnionSurface::inside_part_other_than(const Vec3& x, int a, int b) const {
   const K::Point_3 q = point(x);
   for (std::size_t k = 0; k < m.part_sides.size(); ++k) {
     if (static_cast<int>(k) == a || static_cast<int>(k) == b) continue;
-    const CGAL::Bbox_3& b = m.part_boxes[k];
-    if (x.x < b.xmin() || x.x > b.xmax() || x.y < b.ymin() || x.y > b.ymax() || x.z < b.zmin() || x.z > b.zmax()) continue;
+    const CGAL::Bbox_3& box = m.part_boxes[k];
+    if (x.x < box.xmin() || x.x > box.xmax() || x.y < box.ymin() || x.y > box.ymax() || x.z < box.zmin() ||
+        x.z > box.zmax())
+      continue;
     if ((*m.part_sides[k])(q) == CGAL::ON_BOUNDED_SIDE) return true;
   }
   return false;

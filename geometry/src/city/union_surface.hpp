@@ -3,8 +3,9 @@
 // boundary point of a point inside the union: where building parts meet, or stand in the ground, the union's
 // boundary is the parts' faces less what lies inside another part, and the nearest point of it may sit on a
 // face, an edge, or on the curve where two parts' faces cross (the concave edge at a building's foot or where
-// two parts join). The wall normal there is the direction to that point: the gradient of the union's signed
-// distance, ∇φ = (x − p)/|x − p| (for x inside, −∇φ points at p). CGAL stays in the .cpp.
+// two parts join). The wall normal there is the gradient of the union's signed distance (negative inside):
+// ∇φ = (x − p)/|x − p| outside, (p − x)/|p − x| inside, with inside decided exactly by ray parity on each part's
+// own faces. CGAL stays in the .cpp.
 #include <functional>
 #include <memory>
 #include <optional>
