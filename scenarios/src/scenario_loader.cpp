@@ -19,6 +19,8 @@
 //     shifting_scale: flow          # flow | constant
 //     smagorinsky: false            # bool
 //     smagorinsky_cs: 0.12          # >= 0
+//     wall_friction: none           # none | log_law
+//     wall_roughness: 0             # m, >= 0 (equivalent sand roughness k_s; 0 = smooth)
 //     kernel_gradient_correction: false
 //     dt_max: 0.01                  # > 0
 //     dt_initial: 0                 # >= 0 and <= dt_max; 0 = from the body-force limit

@@ -17,6 +17,10 @@ Choices<ShiftingScale> shifting_scales() {
   return {{"flow", ShiftingScale::Flow}, {"constant", ShiftingScale::Constant}};
 }
 
+Choices<WallFriction> wall_frictions() {
+  return {{"none", WallFriction::None}, {"log_law", WallFriction::LogLaw}};
+}
+
 Choices<GaugeType> gauge_types() {
   return {{"front", GaugeType::Front},
           {"water_level", GaugeType::WaterLevel},
@@ -380,6 +384,8 @@ const Section<SolverSettings>& solver_section() {
           choice_field("shifting_scale", &S::shifting_scale, shifting_scales()),
           bool_field("smagorinsky", &S::smagorinsky),
           number_field("smagorinsky_cs", &S::smagorinsky_cs, Range::non_negative()),
+          choice_field("wall_friction", &S::wall_friction, wall_frictions()),
+          number_field("wall_roughness", &S::wall_roughness, Range::non_negative()),
           bool_field("kernel_gradient_correction", &S::kernel_gradient_correction),
           number_field("dt_max", &S::dt_max, Range::positive()),
           number_field("dt_initial", &S::dt_initial, Range::non_negative()),

@@ -1,6 +1,6 @@
 // Runs the foundation issue's validation cases and prints each error against the threshold.
 // A report, not a test: these cases do not all meet their thresholds yet (see README, "Validation").
-// Usage: validation_report [hydrostatic|martin_moyce|buchner]...
+// Usage: validation_report [hydrostatic|martin_moyce|martin_moyce_friction|buchner]...
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -98,10 +98,13 @@ void hydrostatic(double dx) {
               dx, perr, umax, 0.005 * std::sqrt(9.81 * H), flat, 0.5 * dx);
 }
 
-double martin_moyce(int per_a) {
-  const double a = 0.1, scale = std::sqrt(2 * 9.81 / a);
+// a: the column's width (m). With `friction` the bed has the smooth-wall log law (solver.wall_friction), and the
+// size then matters: Martin & Moyce's own column was a = 2.25 in = 0.05715 m (block MM_T2).
+double martin_moyce(int per_a, double a = 0.1, bool friction = false) {
+  const double scale = std::sqrt(2 * 9.81 / a);
   scenarios::Scenario s = base(a / per_a, 2.6 / scale);
   s.scene = {tank(6 * a, 3 * a), water(a, 2 * a)};
+  if (friction) s.solver.wall_friction = scenarios::WallFriction::LogLaw;
   std::vector<double> T, Z;
   std::unique_ptr<sim::GaugeSampler> g;
   double verr = 0;
@@ -118,7 +121,11 @@ double martin_moyce(int per_a) {
   // Every point of Martin & Moyce's Table 2 (tests/data, block MM_T2) with T <= 2.5, as the test compares them.
   double worst = 0;
   for (const testing::Point& q : testing::reference_block("martin_moyce_1952_dambreak.csv", "MM_T2"))
-    if (q.x <= 2.5) worst = std::max(worst, std::abs(testing::interpolate(T, Z, q.x) - q.y) / q.y);
+    if (q.x <= 2.5) {
+      const double z = testing::interpolate(T, Z, q.x);
+      worst = std::max(worst, std::abs(z - q.y) / q.y);
+      std::printf("  a/dx=%d T=%.2f Z measured %.2f simulated %.3f error %+.3f\n", per_a, q.x, q.y, z, (z - q.y) / q.y);
+    }
   std::printf("martin_moyce a/dx=%d: max relative front error for T <= 2.5: %.4f (threshold 0.10); "
               "largest mean interior number-density error %.4f (threshold 0.01)\n", per_a, worst, verr);
   return worst;
@@ -165,6 +172,12 @@ int main(int argc, char** argv) {
   if (want("martin_moyce")) {
     const double e1 = martin_moyce(20), e2 = martin_moyce(40);
     std::printf("martin_moyce convergence: error at dx/2 %s error at dx (%.4f vs %.4f)\n", e2 < e1 ? "<" : ">=", e2, e1);
+  }
+  if (want("martin_moyce_friction")) {
+    const double a = 0.05715;
+    const double e1 = martin_moyce(20, a, true), e2 = martin_moyce(40, a, true);
+    std::printf("martin_moyce (a = %.5f m, log-law bed) convergence: error at dx/2 %s error at dx (%.4f vs %.4f)\n", a,
+                e2 < e1 ? "<" : ">=", e2, e1);
   }
   if (want("buchner")) buchner(0.02);
   return 0;

@@ -26,6 +26,8 @@ sim::IsphConfig make_isph_config(const scenarios::Scenario& s, const geometry::S
   c.shifting_scaled_by_flow = s.solver.shifting_scale == scenarios::ShiftingScale::Flow;
   c.smagorinsky = s.solver.smagorinsky;
   c.smagorinsky_cs = s.solver.smagorinsky_cs;
+  c.wall_function = s.solver.wall_friction == scenarios::WallFriction::LogLaw;
+  c.wall_roughness = s.solver.wall_roughness;
   c.kernel_gradient_correction = s.solver.kernel_gradient_correction;
   c.dt_max = s.solver.dt_max;
   c.reorder_interval = s.solver.reorder_interval;

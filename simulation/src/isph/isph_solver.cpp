@@ -100,7 +100,8 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
 
   eddy_viscosity_.clear();
   if (config_.smagorinsky) isph::smagorinsky_viscosity(p, c, eddy_viscosity_);
-  isph::predict_velocity(p, c, dt, eddy_viscosity_, u_star_);
+  if (config_.wall_function) isph::wall_shear(p, c, dt, wall_accel_, in_band_);
+  isph::predict_velocity(p, c, dt, eddy_viscosity_, wall_accel_, in_band_, u_star_);
   isph::velocity_divergence(p, u_star_, c, divergence_);
   times.other += seconds_since(t0);
   t0 = Clock::now();

@@ -31,11 +31,13 @@ void smagorinsky_viscosity(const Particles& p, const StepContext& c, std::vector
 }
 
 void predict_velocity(const Particles& p, const StepContext& c, double dt, const std::vector<double>& nu_t,
+                      const std::vector<Vec3>& wall_accel, const std::vector<std::uint8_t>& in_band,
                       std::vector<Vec3>& u_star) {
   const auto N = static_cast<std::int64_t>(p.size());
   u_star.resize(p.size());
   const double nu = c.config.viscosity;
   const bool eddy = !nu_t.empty();
+  const bool friction = !wall_accel.empty();
   const Vec3 g = c.config.gravity;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < N; ++i) {
@@ -44,15 +46,17 @@ void predict_velocity(const Particles& p, const StepContext& c, double dt, const
       continue;
     }
     Vec3 lap{};
+    const bool log_law = friction && in_band[i] != 0;
     for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
       const auto j = c.list.index[q];
+      if (log_law && (p.kind[j] == Kind::Wall || p.kind[j] == Kind::Dummy)) continue;
       const Vec3 xij = p.position[i] - p.position[j];
       const double r2 = norm2(xij);
       const double a = 2.0 * c.laplacian_scale * c.volume * c.kernel.gradient_factor(std::sqrt(r2)) * r2 / (r2 + c.eta2);
       const double nu_ij = nu + (eddy ? 0.5 * (nu_t[i] + (p.kind[j] == Kind::Fluid ? nu_t[j] : nu_t[i])) : 0.0);
       lap += (p.velocity[i] - p.velocity[j]) * (a * nu_ij);
     }
-    u_star[i] = p.velocity[i] + (lap + g) * dt;
+    u_star[i] = p.velocity[i] + (lap + g + (friction ? wall_accel[i] : Vec3{})) * dt;
   }
 }
 

@@ -58,10 +58,21 @@ void gradient_correction(const std::vector<Vec3>& x, const Particles& p, const S
 // Smagorinsky eddy viscosity ν_t = (C_s Δx)² √(2 S:S) (METHODS.md, "Turbulence").
 void smagorinsky_viscosity(const Particles& p, const StepContext& c, std::vector<double>& nu_t);
 
-// Predictor (Asai et al. 2012, step 1): u* = uⁿ + Δt [(ν + ν_t) ∇²uⁿ + g] for fluid, with the
-// Laplacian ⟨∇²u⟩_i = Σ_j 2V (x_ij·∇W_ij)/(|x_ij|² + η²) (u_i − u_j) (Morris et al. 1997 form).
-// Solid particles keep their own (wall) velocity.
+// Bed friction (config.wall_function): for a fluid particle within Δx of a wall — its distance y from the tangent
+// plane of the nearest Kind::Wall particle, which lies Δx/2 beyond that particle's centre — the wall shear stress
+// of the log law, τ_w/ρ = u*² (log_law_friction_velocity at y and the tangential speed relative to the wall), as
+// the acceleration −u*²/Δx along the relative tangential velocity: the band of thickness Δx next to the wall
+// carries the stress, one particle per Δx of wall on the lattice. `in_band[i]` marks those particles; their
+// molecular viscous coupling to solid particles is dropped, since the log law already holds the viscous
+// sublayer. The drag is held so that one step never reverses the tangential velocity.
+void wall_shear(const Particles& p, const StepContext& c, double dt, std::vector<Vec3>& accel,
+                std::vector<std::uint8_t>& in_band);
+
+// Predictor (Asai et al. 2012, step 1): u* = uⁿ + Δt [(ν + ν_t) ∇²uⁿ + g + a_w] for fluid, with the
+// Laplacian ⟨∇²u⟩_i = Σ_j 2V (x_ij·∇W_ij)/(|x_ij|² + η²) (u_i − u_j) (Morris et al. 1997 form) and a_w the
+// wall shear of wall_shear (empty: none). Solid particles keep their own (wall) velocity.
 void predict_velocity(const Particles& p, const StepContext& c, double dt, const std::vector<double>& nu_t,
+                      const std::vector<Vec3>& wall_accel, const std::vector<std::uint8_t>& in_band,
                       std::vector<Vec3>& u_star);
 
 // ∇·u*_i = Σ_j V (u*_j − u*_i)·∇W_ij over fluid and open-boundary neighbours, for fluid particles; the walls enter the

@@ -224,6 +224,10 @@ enum class KernelType { WendlandC2, CubicSpline };
 // shifted; `Constant` applies C_shift h² ∇C in every step, as METHODS.md writes it.
 enum class ShiftingScale { Flow, Constant };
 
+// Bed friction on walls and terrain: `None` leaves the molecular no-slip viscous term alone (laminar, negligible
+// at the scale of a city); `LogLaw` applies the wall shear stress of the rough-wall log law (README, Method).
+enum class WallFriction { None, LogLaw };
+
 struct FluidSettings {
   double density = 1000.0;              // kg/m^3
   double kinematic_viscosity = 1.0e-6;  // m^2/s
@@ -242,6 +246,8 @@ struct SolverSettings {
   ShiftingScale shifting_scale = ShiftingScale::Flow;
   bool smagorinsky = false;
   double smagorinsky_cs = 0.12;
+  WallFriction wall_friction = WallFriction::None;  // bed friction on walls and terrain
+  double wall_roughness = 0.0;          // equivalent sand roughness k_s (m) for log_law; 0 = smooth
   bool kernel_gradient_correction = true;  // corrected difference-form pressure gradient (see README)
   double dt_max = 1.0e-2;               // upper bound on Δt (s)
   double dt_initial = 0.0;              // 0: chosen from the body-force limit

@@ -27,6 +27,10 @@ struct IsphConfig {
   bool smagorinsky = false;
   double smagorinsky_cs = 0.12;
   bool kernel_gradient_correction = true;
+  // Bed friction: the log law of the wall on fluid next to Kind::Wall particles (isph/wall_function.hpp), with
+  // equivalent sand roughness k_s (m; 0 = smooth). Off: the molecular no-slip viscous term alone.
+  bool wall_function = false;
+  double wall_roughness = 0.0;
 
   double dt_max = 1e-2;
   // Speed scale for the CFL limit while the flow is still slow: Δt ≤ cfl·h / max(|u|max, u_ref). With the

@@ -87,6 +87,8 @@ class IsphSolver {
   std::vector<double> solution_;
   std::vector<Vec3> grad_p_;
   std::vector<double> eddy_viscosity_;
+  std::vector<Vec3> wall_accel_;        // log-law bed friction (config.wall_function), else empty
+  std::vector<std::uint8_t> in_band_;
   std::vector<Vec3> body_force_;
   PositionConstraint constraint_;
   PoissonSystem system_;
