@@ -1,6 +1,6 @@
 // Runs the foundation issue's validation cases and prints each error against the threshold.
 // A report, not a test: these cases do not all meet their thresholds yet (see README, "Validation").
-// Usage: validation_report [hydrostatic|martin_moyce|martin_moyce_friction|buchner]...
+// Usage: validation_report [hydrostatic|martin_moyce|martin_moyce_friction|buchner|alpha_study]...
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -43,16 +43,22 @@ scenarios::Scenario base(double dx, double duration) {
   return s;
 }
 
+// The largest, over a run's steps, of the two volume figures of StepReport: the mean |n_i/n0 − 1| of interior
+// fluid (`scatter`) and the error of the volume it fills, |Σ n0/n_i − N|/N (`volume`).
+struct VolumeFigures {
+  double scatter = 0.0, volume = 0.0;
+};
+
 // Runs to s.duration, calling `each(t, solver, particles, report)` after every step.
 template <class F>
-bool run(const scenarios::Scenario& s, F each, double* max_volume_error) {
+bool run(const scenarios::Scenario& s, F each, VolumeFigures* volume) {
   auto seed = geometry::seed_particles(s);
   sim::IsphSolver solver(tools::make_isph_config(s, seed));
   sim::Particles& p = seed.particles;
   sim::PhaseTimes times;
   double t = 0.0;
   long step = 0;
-  *max_volume_error = 0.0;
+  *volume = {};
   while (t < s.duration * (1 - 1e-12)) {
     // As `inundate run`: equal steps to land on the duration (landing.hpp).
     const double dt = tools::landing_time_step(s.duration - t, solver.stable_time_step(p)).dt;
@@ -65,7 +71,8 @@ bool run(const scenarios::Scenario& s, F each, double* max_volume_error) {
     }
     t += dt;
     ++step;
-    *max_volume_error = std::max(*max_volume_error, r.volume_error_mean);
+    volume->scatter = std::max(volume->scatter, r.volume_error_mean);
+    volume->volume = std::max(volume->volume, r.interior_volume_error);
     each(t, solver, p, r);
   }
   return true;
@@ -75,7 +82,8 @@ void hydrostatic(double dx) {
   const double H = 0.5;
   scenarios::Scenario s = base(dx, 2.0);
   s.scene = {tank(0.5, 0.7), water(0.5, H)};
-  double umax = 0, verr = 0, perr = 0, flat = 0;
+  double umax = 0, perr = 0, flat = 0;
+  VolumeFigures verr;
   sim::Particles last;
   run(s, [&](double, const sim::IsphSolver&, const sim::Particles& p, const sim::StepReport& r) {
     umax = r.max_speed;
@@ -100,14 +108,15 @@ void hydrostatic(double dx) {
 
 // a: the column's width (m). With `friction` the bed has the smooth-wall log law (solver.wall_friction), and the
 // size then matters: Martin & Moyce's own column was a = 2.25 in = 0.05715 m (block MM_T2).
-double martin_moyce(int per_a, double a = 0.1, bool friction = false) {
+double martin_moyce(int per_a, double a = 0.1, bool friction = false, double alpha = 0.01) {
   const double scale = std::sqrt(2 * 9.81 / a);
   scenarios::Scenario s = base(a / per_a, 2.6 / scale);
+  s.solver.alpha = alpha;
   s.scene = {tank(6 * a, 3 * a), water(a, 2 * a)};
   if (friction) s.solver.wall_friction = scenarios::WallFriction::LogLaw;
   std::vector<double> T, Z;
   std::unique_ptr<sim::GaugeSampler> g;
-  double verr = 0;
+  VolumeFigures verr;
   run(s, [&](double t, const sim::IsphSolver& solver, const sim::Particles& p, const sim::StepReport&) {
     if (!g) {
       sim::GaugeDefinition d;
@@ -127,16 +136,18 @@ double martin_moyce(int per_a, double a = 0.1, bool friction = false) {
       std::printf("  a/dx=%d T=%.2f Z measured %.2f simulated %.3f error %+.3f\n", per_a, q.x, q.y, z, (z - q.y) / q.y);
     }
   std::printf("martin_moyce a/dx=%d: max relative front error for T <= 2.5: %.4f (threshold 0.10); "
-              "largest mean interior number-density error %.4f (threshold 0.01)\n", per_a, worst, verr);
+              "interior volume error %.4f (threshold 0.01); mean interior |n/n0 - 1| %.4f\n", per_a, worst, verr.volume,
+              verr.scatter);
   return worst;
 }
 
-void buchner(double dx) {
+void buchner(double dx, double alpha = 0.01) {
   const double H = 0.6, scale = std::sqrt(9.81 / H);
   scenarios::Scenario s = base(dx, 6.0 / scale);
+  s.solver.alpha = alpha;
   s.scene = {tank(3.22, 1.8), water(1.2, H)};
   std::unique_ptr<sim::GaugeSampler> g;
-  double verr = 0;
+  VolumeFigures verr;
   std::vector<testing::Point> simulated;
   run(s, [&](double t, const sim::IsphSolver& solver, const sim::Particles& p, const sim::StepReport&) {
     if (!g) {
@@ -155,8 +166,9 @@ void buchner(double dx) {
   const double l_ref = testing::buchner_level(measured), l_sim = testing::buchner_level(simulated);
   std::printf("buchner dx=%.3f: P1 impact time T=%.3f (measured %.3f, error %.3f, threshold 0.10); "
               "mean p/(rho g H) on T in [3,5.5] %.3f (measured %.3f, error %.3f, threshold 0.20); "
-              "largest mean interior number-density error %.4f (threshold 0.01)\n",
-              dx, t_sim, t_ref, std::abs(t_sim - t_ref) / t_ref, l_sim, l_ref, std::abs(l_sim - l_ref) / l_ref, verr);
+              "interior volume error %.4f (threshold 0.01); mean interior |n/n0 - 1| %.4f\n",
+              dx, t_sim, t_ref, std::abs(t_sim - t_ref) / t_ref, l_sim, l_ref, std::abs(l_sim - l_ref) / l_ref,
+              verr.volume, verr.scatter);
 }
 
 }  // namespace
@@ -180,5 +192,12 @@ int main(int argc, char** argv) {
                 e2 < e1 ? "<" : ">=", e2, e1);
   }
   if (want("buchner")) buchner(0.02);
+  if (want("alpha_study"))  // the density relaxation α of the PPE source against every dam-break figure
+    for (double alpha : {0.01, 0.03, 0.1, 0.3}) {
+      std::printf("alpha = %.2f\n", alpha);
+      martin_moyce(20, 0.1, false, alpha);
+      martin_moyce(40, 0.1, false, alpha);
+      buchner(0.02, alpha);
+    }
   return 0;
 }

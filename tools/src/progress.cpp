@@ -178,9 +178,10 @@ void ProgressReporter::print_summary(const RunSummary& s) {
   if (s.steps > 0) {
     info(printf_string("  PPE iterations: mean %.1f, max %lld; largest residual %s", s.ppe_iterations_mean,
                        static_cast<long long>(s.ppe_iterations_max), format_short_exp(s.ppe_residual_max).c_str()));
-    info(printf_string("  dt: min %s, max %s s; volume error (interior |n/n0 - 1|): mean up to %s, any particle up to "
-                       "%s, final %s",
+    info(printf_string("  dt: min %s, max %s s; interior volume error |sum n0/n - N|/N up to %s; interior |n/n0 - 1|: "
+                       "mean up to %s, any particle up to %s, final %s",
                        format_short_exp(s.dt_min).c_str(), format_short_exp(s.dt_max).c_str(),
+                       format_short_exp(s.interior_volume_error_max).c_str(),
                        format_short_exp(s.volume_error_mean_max).c_str(), format_short_exp(s.volume_error_max).c_str(),
                        format_short_exp(s.volume_error_final).c_str()));
   } else {

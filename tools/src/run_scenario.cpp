@@ -91,7 +91,7 @@ enum class Status { Completed, Failed, Interrupted };
 const std::vector<std::string>& step_columns() {
   static const std::vector<std::string> columns{"dt", "ppe_iterations", "ppe_residual", "ppe_unknowns",
                                                 "free_surface", "volume_error_mean", "volume_error_max",
-                                                "max_speed"};
+                                                "max_speed", "interior_volume_error"};
   return columns;
 }
 
@@ -539,7 +539,8 @@ Status Run::advance() {
     if (last || state_.step % scenario_.outputs.maps.interval_steps == 0) update_maps();
     steps_.append(state_.time, {dt, static_cast<double>(report.ppe_iterations), report.ppe_residual,
                                 static_cast<double>(report.ppe_unknowns), static_cast<double>(report.free_surface),
-                                report.volume_error_mean, report.volume_error, report.max_speed});
+                                report.volume_error_mean, report.volume_error, report.max_speed,
+                                report.interior_volume_error});
 
     {
       ScopedTimer timer(state_.stats.times.output);
@@ -576,6 +577,7 @@ void Run::record_step(const sim::StepReport& report, double dt, bool shortened) 
   s.volume_error_max = std::max(s.volume_error_max, report.volume_error);
   s.volume_error_last = report.volume_error;
   s.volume_error_mean_max = std::max(s.volume_error_mean_max, report.volume_error_mean);
+  s.interior_volume_error_max = std::max(s.interior_volume_error_max, report.interior_volume_error);
 }
 
 void Run::write_snapshot() {
@@ -745,6 +747,7 @@ void Run::fill_summary(Status status, const std::string& message) {
   s.volume_error_max = st.volume_error_max;
   s.volume_error_final = st.volume_error_last;
   s.volume_error_mean_max = st.volume_error_mean_max;
+  s.interior_volume_error_max = st.interior_volume_error_max;
   std::error_code ec;
   const fs::path absolute = fs::absolute(paths_.dir, ec);
   s.out_dir = (ec ? paths_.dir : absolute).lexically_normal().string();

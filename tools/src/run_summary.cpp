@@ -58,7 +58,8 @@ std::string summary_json(const RunSummary& s) {
   j["dt"] = {{"min", number(s.dt_min)}, {"max", number(s.dt_max)}};
   j["volume_error"] = {{"max", number(s.volume_error_max)},
                        {"final", number(s.volume_error_final)},
-                       {"mean_max", number(s.volume_error_mean_max)}};
+                       {"mean_max", number(s.volume_error_mean_max)},
+                       {"interior_volume_max", number(s.interior_volume_error_max)}};
   j["outputs"] = {{"directory", s.out_dir},       {"snapshots", s.snapshots},
                   {"run_h5", "run.h5"},            {"run_xdmf", "run.xdmf"},
                   {"checkpoint", s.checkpoint_written ? json("checkpoint.h5") : json(nullptr)}, {"gauges", "gauges.csv"},

@@ -41,6 +41,7 @@ void write_state(hid_t root, const RunState& s, const std::string& file) {
   write_attribute<double>(stats.get(), "volume_error_max", st.volume_error_max, file, sp);
   write_attribute<double>(stats.get(), "volume_error_last", st.volume_error_last, file, sp);
   write_attribute<double>(stats.get(), "volume_error_mean_max", st.volume_error_mean_max, file, sp);
+  write_attribute<double>(stats.get(), "interior_volume_error_max", st.interior_volume_error_max, file, sp);
 
   const std::string tp = "/state/statistics/times";
   const PhaseTimes& t = st.times;
@@ -74,6 +75,9 @@ RunState read_state(hid_t root, const std::string& file) {
   st.volume_error_max = read_attribute<double>(stats.get(), "volume_error_max", file, sp);
   st.volume_error_last = read_attribute<double>(stats.get(), "volume_error_last", file, sp);
   st.volume_error_mean_max = read_attribute<double>(stats.get(), "volume_error_mean_max", file, sp);
+  // Absent from checkpoints written before 2026-12-17 (fourth session): those resume with the figure from then on.
+  if (H5Aexists(stats.get(), "interior_volume_error_max") > 0)
+    st.interior_volume_error_max = read_attribute<double>(stats.get(), "interior_volume_error_max", file, sp);
 
   const std::string tp = "/state/statistics/times";
   PhaseTimes& t = st.times;

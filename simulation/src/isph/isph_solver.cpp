@@ -80,18 +80,21 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
 
   isph::number_density(p.position, c, number_density_);
   report.free_surface = isph::detect_free_surface(p, number_density_, c, surface_);
-  double volume_error = 0.0, volume_error_sum = 0.0;
+  double volume_error = 0.0, volume_error_sum = 0.0, volume_sum = 0.0;
   std::int64_t interior = 0;
-#pragma omp parallel for schedule(static) reduction(max : volume_error) reduction(+ : volume_error_sum, interior)
+#pragma omp parallel for schedule(static) reduction(max : volume_error) reduction(+ : volume_error_sum, volume_sum, interior)
   for (std::int64_t i = 0; i < N; ++i)
     if (p.kind[i] == Kind::Fluid && surface_[i] == 0) {
       const double e = std::abs(number_density_[i] / n0_ - 1.0);
       volume_error = std::max(volume_error, e);
       volume_error_sum += e;
+      volume_sum += n0_ / number_density_[i];
       ++interior;
     }
   report.volume_error = volume_error;
   report.volume_error_mean = interior > 0 ? volume_error_sum / static_cast<double>(interior) : 0.0;
+  report.interior_volume_error =
+      interior > 0 ? std::abs(volume_sum / static_cast<double>(interior) - 1.0) : 0.0;
 
   std::vector<isph::Mat3> L;
   const bool corrected = config_.kernel_gradient_correction;

@@ -26,6 +26,8 @@ struct RunStatistics {
   double volume_error_last = 0.0;
   // Largest, over the steps, of the mean |n_i/n0 - 1| of interior fluid particles (the volume error).
   double volume_error_mean_max = 0.0;
+  // Largest, over the steps, of StepReport::interior_volume_error (|Σ n0/n_i − N|/N of interior fluid).
+  double interior_volume_error_max = 0.0;
   PhaseTimes times;
 };
 

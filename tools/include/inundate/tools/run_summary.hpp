@@ -39,6 +39,7 @@ struct RunSummary {
   double ppe_residual_max = 0.0;
   double dt_min = 0.0, dt_max = 0.0;  // NaN (null in JSON) before the first step
   double volume_error_max = 0.0, volume_error_final = 0.0, volume_error_mean_max = 0.0;
+  double interior_volume_error_max = 0.0;  // largest |Σ n0/n_i − N|/N of interior fluid over the steps
 
   std::string out_dir;  // absolute
   std::int64_t snapshots = 0;
@@ -54,7 +55,7 @@ struct RunSummary {
 //   solver {method, pressure_solver}, particles {total, fluid, wall, dummy, body, open},
 //   open_boundaries {faces, inserted, removed} | null (particles that entered / left through inflow/outflow faces),
 //   wall_time {total, session, neighbours, ppe_assembly, ppe_solve, other, bodies, output} (seconds),
-//   ppe {iterations_mean, iterations_max, residual_max}, dt {min, max}, volume_error {max, final, mean_max},
+//   ppe {iterations_mean, iterations_max, residual_max}, dt {min, max}, volume_error {max, final, mean_max, interior_volume_max},
 //   outputs {directory, snapshots, run_h5, run_xdmf, checkpoint (null when none), gauges,
 //   resolved_scenario},
 //   failure {particles_file, state_file, offending_particles} | null.

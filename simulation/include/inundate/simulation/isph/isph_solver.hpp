@@ -25,6 +25,10 @@ struct StepReport {
   std::int64_t free_surface = 0;    // fluid particles flagged free surface
   double volume_error = 0.0;        // max |n_i/n0 - 1| over interior fluid particles
   double volume_error_mean = 0.0;   // mean |n_i/n0 - 1| over interior fluid particles
+  // |Σ n0/n_i − N| / N over the N interior fluid particles: the error of the volume they fill, each particle's
+  // volume estimated as V n0/n_i, against their nominal volume N V. volume_error_mean also counts the scatter of
+  // n_i about n0 that a disordered arrangement of the same volume shows.
+  double interior_volume_error = 0.0;
   double max_speed = 0.0;           // fluid, after the step
 };
 
