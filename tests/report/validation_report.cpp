@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
                 e2 < e1 ? "<" : ">=", e2, e1);
   }
   if (want("buchner")) buchner(0.02);
-  if (want("alpha_study"))  // the density relaxation α of the PPE source against every dam-break figure
+  if (argc >= 2 && want("alpha_study"))  // the density relaxation α of the PPE source against every dam-break figure
     for (double alpha : {0.01, 0.03, 0.1, 0.3}) {
       std::printf("alpha = %.2f\n", alpha);
       martin_moyce(20, 0.1, false, alpha);
