@@ -58,6 +58,43 @@ CellGrid build_cell_grid(const std::vector<Vec3>& x, double cell, int dimension)
   return g;
 }
 
+namespace {
+
+// Appends the neighbours of particles [begin, end) to `out` and writes each row's length to counts[i + 1].
+void neighbours_of_range(const std::vector<Vec3>& x, const CellGrid& g, double r2, int reach, int dimension,
+                         const std::vector<std::uint8_t>* owners, std::size_t begin, std::size_t end,
+                         std::vector<std::uint32_t>& out, std::vector<std::int64_t>& counts) {
+  const int kz = dimension == 3 ? reach : 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    if (owners && !(*owners)[i]) continue;  // an empty row (counts[i + 1] stays 0)
+    const Vec3 xi = x[i];
+    const int ci = std::clamp(static_cast<int>(std::floor((xi.x - g.origin.x) / g.cell)), 0, g.nx - 1);
+    const int cj = std::clamp(static_cast<int>(std::floor((xi.y - g.origin.y) / g.cell)), 0, g.ny - 1);
+    const int ck = std::clamp(static_cast<int>(std::floor((xi.z - g.origin.z) / g.cell)), 0, g.nz - 1);
+    const std::size_t before = out.size();
+    for (int dk = -kz; dk <= kz; ++dk) {
+      const int k = ck + dk;
+      if (k < 0 || k >= g.nz) continue;
+      for (int dj = -reach; dj <= reach; ++dj) {
+        const int j = cj + dj;
+        if (j < 0 || j >= g.ny) continue;
+        const std::size_t row = (static_cast<std::size_t>(k) * g.ny + j) * g.nx;
+        const int i0 = std::max(ci - reach, 0), i1 = std::min(ci + reach, g.nx - 1);
+        // cells i0..i1 of one row are contiguous in the sorted array
+        const std::uint32_t s = g.cell_start[row + i0], e = g.cell_start[row + i1 + 1];
+        for (std::uint32_t q = s; q < e; ++q) {
+          const std::uint32_t jdx = g.sorted[q];
+          if (jdx == i) continue;
+          if (norm2(x[jdx] - xi) < r2) out.push_back(jdx);
+        }
+      }
+    }
+    counts[i + 1] = static_cast<std::int64_t>(out.size() - before);
+  }
+}
+
+}  // namespace
+
 void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double radius, int dimension,
                           NeighbourList& out, const std::vector<std::uint8_t>* owners) {
   // Cells may be smaller than the radius: the stencil reaches ceil(radius/cell) cells each way. (Cells of
@@ -67,52 +104,48 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
   const double r2 = radius * radius;
   out.radius = radius;
   out.offset.assign(n + 1, 0);
-  const int nthreads = omp_get_max_threads();
-  std::vector<std::vector<std::uint32_t>> local(nthreads);
-  std::vector<std::size_t> first(nthreads + 1, 0);
-  for (int t = 0; t <= nthreads; ++t) first[t] = n * t / nthreads;
-
-#pragma omp parallel num_threads(nthreads)
-  {
-    const int t = omp_get_thread_num();
-    std::vector<std::uint32_t>& mine = local[t];
-    mine.clear();
-    mine.reserve((first[t + 1] - first[t]) * (dimension == 3 ? 64 : 24));
-    const int kz = dimension == 3 ? reach : 0;
-    for (std::size_t i = first[t]; i < first[t + 1]; ++i) {
-      if (owners && !(*owners)[i]) continue;  // an empty row (offset[i + 1] stays 0)
-      const Vec3 xi = x[i];
-      const int ci = std::clamp(static_cast<int>(std::floor((xi.x - g.origin.x) / g.cell)), 0, g.nx - 1);
-      const int cj = std::clamp(static_cast<int>(std::floor((xi.y - g.origin.y) / g.cell)), 0, g.ny - 1);
-      const int ck = std::clamp(static_cast<int>(std::floor((xi.z - g.origin.z) / g.cell)), 0, g.nz - 1);
-      const std::size_t before = mine.size();
-      for (int dk = -kz; dk <= kz; ++dk) {
-        const int k = ck + dk;
-        if (k < 0 || k >= g.nz) continue;
-        for (int dj = -reach; dj <= reach; ++dj) {
-          const int j = cj + dj;
-          if (j < 0 || j >= g.ny) continue;
-          const std::size_t row = (static_cast<std::size_t>(k) * g.ny + j) * g.nx;
-          const int i0 = std::max(ci - reach, 0), i1 = std::min(ci + reach, g.nx - 1);
-          // cells i0..i1 of one row are contiguous in the sorted array
-          const std::uint32_t s = g.cell_start[row + i0], e = g.cell_start[row + i1 + 1];
-          for (std::uint32_t q = s; q < e; ++q) {
-            const std::uint32_t jdx = g.sorted[q];
-            if (jdx == i) continue;
-            if (norm2(x[jdx] - xi) < r2) mine.push_back(jdx);
-          }
-        }
+  // The list is written in place: rounds of small chunks, each into its own buffer (dynamic schedule), appended
+  // in order. So the only other memory is the buffers (a few MB), where per-thread lists for the whole range
+  // doubled the list's memory while they were copied (the process's peak at 10^6 particles). The index keeps
+  // its capacity from the last step, 20% more than that step's pairs; the first call counts them first.
+  const std::size_t previous = out.index.size();
+  out.index.clear();
+  if (previous == 0 && out.index.capacity() == 0) {
+    std::size_t pairs = 0;
+#pragma omp parallel reduction(+ : pairs)
+    {
+      std::vector<std::uint32_t> scratch;
+      std::vector<std::int64_t> counts(n + 1, 0);
+#pragma omp for schedule(dynamic, 4096)
+      for (std::size_t i = 0; i < n; ++i) {
+        scratch.clear();
+        neighbours_of_range(x, g, r2, reach, dimension, owners, i, i + 1, scratch, counts);
+        pairs += scratch.size();
       }
-      out.offset[i + 1] = static_cast<std::int64_t>(mine.size() - before);
     }
+    out.index.reserve(pairs + pairs / 5);
+  } else if (out.index.capacity() < previous + previous / 10) {
+    std::vector<std::uint32_t>().swap(out.index);  // freed before the new block: no copy, no overlap
+    out.index.reserve(previous + previous / 5);
+  }
+  constexpr std::size_t kChunk = 2048;
+  const int nthreads = omp_get_max_threads();
+  const std::size_t per_round = static_cast<std::size_t>(8 * nthreads);
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<std::vector<std::uint32_t>> buffer(per_round);
+  for (std::size_t first = 0; first < chunks; first += per_round) {
+    const std::size_t last = std::min(chunks, first + per_round);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(nthreads)
+    for (std::size_t c = first; c < last; ++c) {
+      std::vector<std::uint32_t>& mine = buffer[c - first];
+      mine.clear();
+      neighbours_of_range(x, g, r2, reach, dimension, owners, c * kChunk, std::min(n, (c + 1) * kChunk), mine,
+                          out.offset);
+    }
+    for (std::size_t c = first; c < last; ++c)
+      out.index.insert(out.index.end(), buffer[c - first].begin(), buffer[c - first].end());
   }
   for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
-  out.index.resize(static_cast<std::size_t>(out.offset[n]));
-  std::size_t pos = 0;
-  for (int t = 0; t < nthreads; ++t) {
-    std::copy(local[t].begin(), local[t].end(), out.index.begin() + static_cast<std::ptrdiff_t>(pos));
-    pos += local[t].size();
-  }
 }
 
 std::vector<std::uint32_t> cell_order(const CellGrid& grid) { return grid.sorted; }

@@ -21,8 +21,9 @@ void multiply(const PoissonSystem& s, const std::vector<double>& in, std::vector
   const std::int64_t n = s.rows();
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
-    double a = 0.0;
-    for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e) a += s.value[e] * in[s.column[e]];
+    double a = s.diagonal[i] * in[i];
+    for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e)
+      a += static_cast<double>(s.value[e]) * in[s.column[e]];
     out[i] = a;
   }
 }
@@ -44,14 +45,13 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
   return total;
 }
 
-// 1/a_ii per row (1 where the diagonal is missing or zero).
+// 1/a_ii per row (1 where the diagonal is zero).
 void jacobi_inverse_diagonal(const PoissonSystem& s, std::vector<double>& inv) {
   const std::int64_t n = s.rows();
   inv.assign(static_cast<std::size_t>(n), 1.0);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i)
-    for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e)
-      if (s.column[e] == i && s.value[e] != 0.0) inv[i] = 1.0 / s.value[e];
+    if (s.diagonal[i] != 0.0) inv[i] = 1.0 / s.diagonal[i];
 }
 
 // Sizes x; answers an empty system or b = 0 at once (true). Otherwise sets |b| and returns false.
@@ -198,11 +198,28 @@ class IlutBiCGStab final : public PressureSolver {
       out.converged = true;
       return out;
     }
+    // Full rows in double, the diagonal merged into its sorted place.
     SpMat A(n, n);
     A.resizeNonZeros(static_cast<Eigen::Index>(s.nonzeros()));
-    std::copy(s.row_start.begin(), s.row_start.end(), A.outerIndexPtr());
-    std::copy(s.column.begin(), s.column.end(), A.innerIndexPtr());
-    std::copy(s.value.begin(), s.value.end(), A.valuePtr());
+    std::int32_t* outer = A.outerIndexPtr();
+    std::int32_t* inner = A.innerIndexPtr();
+    double* values = A.valuePtr();
+    std::int32_t k = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      outer[i] = k;
+      bool placed = false;
+      for (std::int32_t e = s.row_start[i]; e <= s.row_start[i + 1]; ++e) {
+        if (!placed && (e == s.row_start[i + 1] || s.column[e] > i)) {
+          inner[k] = static_cast<std::int32_t>(i);
+          values[k++] = s.diagonal[i];
+          placed = true;
+        }
+        if (e == s.row_start[i + 1]) break;
+        inner[k] = s.column[e];
+        values[k++] = s.value[e];
+      }
+    }
+    outer[n] = k;
     Eigen::Map<const Eigen::VectorXd> b(s.rhs.data(), n);
     Eigen::Map<Eigen::VectorXd> xv(x.data(), n);
     const double bnorm = b.norm();

@@ -129,9 +129,9 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
     for (std::int64_t i = 0; i < N; ++i) {
       const std::int32_t r = unknown_[i];
       if (r < 0) continue;
-      double ax = 0.0;
+      double ax = system_.diagonal[r] * solution_[r];
       for (std::int32_t e = system_.row_start[r]; e < system_.row_start[r + 1]; ++e)
-        ax += system_.value[e] * solution_[system_.column[e]];
+        ax += static_cast<double>(system_.value[e]) * solution_[system_.column[e]];
       const double res = std::abs(system_.rhs[r] - ax);
       score[i] = std::isfinite(res) ? res : 1e300;
     }

@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstring>
 #include <stdexcept>
 
 #include "steps.hpp"
@@ -33,20 +32,28 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
   for (std::int64_t i = 0; i < N; ++i)
     if (unknown[i] >= 0) row_particle[unknown[i]] = i;
 
-  // Upper bound of each row's length: its neighbours plus the diagonal.
-  std::vector<std::int64_t> upper(static_cast<std::size_t>(rows) + 1, 0);
+  // Each row's off-diagonal length exactly (its unknown fluid neighbours), so that the rows are written in their
+  // final place: an upper bound (all neighbours) followed by compaction kept about 1.6 times the entries' memory.
+  std::vector<std::int64_t> start(static_cast<std::size_t>(rows) + 1, 0);
+#pragma omp parallel for schedule(static)
   for (std::int64_t r = 0; r < rows; ++r) {
     const auto i = row_particle[r];
-    upper[r + 1] = upper[r] + (c.list.end(i) - c.list.begin(i)) + 1;
+    std::int64_t k = 0;
+    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) k += unknown[c.list.index[q]] >= 0;
+    start[r + 1] = k;
   }
-  if (upper[rows] >= std::numeric_limits<std::int32_t>::max())
+  for (std::int64_t r = 0; r < rows; ++r) start[r + 1] += start[r];
+  if (start[rows] >= std::numeric_limits<std::int32_t>::max())
     throw std::runtime_error("pressure Poisson system: more than 2^31 nonzeros");
-  // Filled in place of the previous step's matrix, so that two matrices never coexist in memory.
+  // Filled in place of the previous step's matrix, so that two matrices never coexist in memory (cleared first:
+  // a larger block is then taken without copying the old entries).
   std::vector<std::int32_t>& column = s.column;
-  std::vector<double>& value = s.value;
-  column.resize(static_cast<std::size_t>(upper[rows]));
-  value.resize(static_cast<std::size_t>(upper[rows]));
-  std::vector<std::int32_t> length(static_cast<std::size_t>(rows));
+  std::vector<float>& value = s.value;
+  column.clear();
+  value.clear();
+  column.resize(static_cast<std::size_t>(start[rows]));
+  value.resize(static_cast<std::size_t>(start[rows]));
+  s.diagonal.resize(static_cast<std::size_t>(rows));
   s.rhs.assign(static_cast<std::size_t>(rows), 0.0);
 
   const double rho0 = c.config.density;
@@ -54,13 +61,12 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
 #pragma omp parallel for schedule(static)
   for (std::int64_t r = 0; r < rows; ++r) {
     const auto i = row_particle[r];
-    std::int64_t out = upper[r];
-    column[out] = static_cast<std::int32_t>(r);  // diagonal first, then neighbours in list order
-    ++out;
+    std::int64_t out = start[r];  // neighbours in list order, sorted below
     double diagonal_sum = 0.0, known = 0.0;
     for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
       const auto j = c.list.index[q];
-      const double a = laplacian_weight(p.position[i] - p.position[j], c);
+      double a = laplacian_weight(p.position[i] - p.position[j], c);
+      if (p.is_water(j) && unknown[j] >= 0) a = static_cast<float>(a);  // as stored (see PoissonSystem)
       diagonal_sum += a;
       if (p.kind[j] == Kind::Open) {
         // An open-boundary particle: its pressure is prescribed (Dirichlet), A_ij (p_i − p_j) with p_j known.
@@ -71,22 +77,22 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
         diagonal_sum -= a;
       } else if (unknown[j] >= 0) {
         column[out] = unknown[j];
-        value[out] = a;  // row scaled by −1: positive diagonal
+        value[out] = static_cast<float>(a);  // row scaled by −1: positive diagonal
         ++out;
       }
     }
-    value[upper[r]] = -diagonal_sum;
+    s.diagonal[r] = -diagonal_sum;
     // Every unknown fluid particle, those just below the surface included: if the free-surface row lifts
     // off, the density deficit of the row below lowers its pressure and pulls the surface back.
     const double rho_n = rho0 * n[i] / c.n0;
     const double source = (rho0 + alpha * rho_n) / dt * div[i] + alpha * (rho0 - rho_n) / (dt * dt);
     s.rhs[r] = -(source - known);
     // Sort the row by column (insertion sort: rows are short and nearly sorted).
-    for (std::int64_t a = upper[r] + 1; a < out; ++a) {
+    for (std::int64_t a = start[r] + 1; a < out; ++a) {
       const std::int32_t col = column[a];
-      const double val = value[a];
+      const float val = value[a];
       std::int64_t b = a - 1;
-      while (b >= upper[r] && column[b] > col) {
+      while (b >= start[r] && column[b] > col) {
         column[b + 1] = column[b];
         value[b + 1] = value[b];
         --b;
@@ -94,22 +100,9 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
       column[b + 1] = col;
       value[b + 1] = val;
     }
-    length[r] = static_cast<std::int32_t>(out - upper[r]);
   }
-  // Compact the rows in place (each row's final start is at or before its upper-bound start).
-  s.row_start.assign(static_cast<std::size_t>(rows) + 1, 0);
-  std::int64_t pos = 0;
-  for (std::int64_t r = 0; r < rows; ++r) {
-    s.row_start[r] = static_cast<std::int32_t>(pos);
-    if (pos != upper[r]) {
-      std::memmove(&column[pos], &column[upper[r]], sizeof(std::int32_t) * length[r]);
-      std::memmove(&value[pos], &value[upper[r]], sizeof(double) * length[r]);
-    }
-    pos += length[r];
-  }
-  s.row_start[rows] = static_cast<std::int32_t>(pos);
-  column.resize(pos);
-  value.resize(pos);
+  s.row_start.resize(static_cast<std::size_t>(rows) + 1);
+  for (std::int64_t r = 0; r <= rows; ++r) s.row_start[r] = static_cast<std::int32_t>(start[r]);
 }
 
 void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unknown,

@@ -8,14 +8,20 @@
 
 namespace inundate::sim {
 
-// A square sparse system A x = b in compressed rows (column indices sorted within a row).
+// A square sparse system A x = b: the diagonal in double, the off-diagonal entries in compressed rows (column
+// indices sorted within a row, the diagonal not among them) in single precision, 8 bytes per entry with its
+// column instead of 12 (memory per particle; most of the PPE's memory is these entries). The assembly makes the
+// diagonal from the rounded off-diagonals, so that the rows still sum exactly as the Laplacian's do: the system
+// is the Laplacian of weights rounded by 6e-8, not a perturbation of its near-null hydrostatic mode.
 struct PoissonSystem {
-  std::vector<std::int32_t> row_start;  // size rows+1 (32-bit: Eigen maps it directly)
+  std::vector<std::int32_t> row_start;  // size rows+1
   std::vector<std::int32_t> column;
-  std::vector<double> value;
+  std::vector<float> value;
+  std::vector<double> diagonal;
   std::vector<double> rhs;
   std::int64_t rows() const { return static_cast<std::int64_t>(rhs.size()); }
-  std::int64_t nonzeros() const { return static_cast<std::int64_t>(column.size()); }
+  // Stored entries, the diagonal included.
+  std::int64_t nonzeros() const { return static_cast<std::int64_t>(column.size()) + rows(); }
 };
 
 struct SolveResult {
