@@ -3,12 +3,15 @@
 //    compressed rows with OpenMP; reductions are summed over a fixed partition of the rows, so the
 //    result is bitwise reproducible for a fixed thread count.
 //  - cg-jacobi (default): conjugate gradients with Jacobi, for the symmetric fluid-only PPE.
+//  - cg-two-level: conjugate gradients with Jacobi plus a coarse correction on aggregates of the matrix graph.
 //  - bicgstab-ilut: Eigen's BiCGSTAB with an incomplete LU (ILUT) preconditioner, on a copy of the
 //    rows in an Eigen::SparseMatrix (Eigen 3.4's solvers do not accept a Map of the rows).
 #include <omp.h>
 
 #include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -186,6 +189,141 @@ class JacobiConjugateGradient final : public PressureSolver {
   std::vector<double> inv_diag_, r_, z_, p_, q_;
 };
 
+// Conjugate gradients with a two-level additive preconditioner, M⁻¹ = D⁻¹ + P A_c⁻¹ Pᵀ: Jacobi for the rough error
+// and an exact solve on aggregates for the smooth error that Jacobi-CG spends most of its iterations on (the
+// pressure's long waves across the water). P is constant on each aggregate (unsmoothed aggregation, after Vaněk,
+// Mandel & Brezina 1996): greedy over the matrix graph, a row and all its still free neighbours, leftovers joined
+// to a neighbouring aggregate; A_c = Pᵀ A P is symmetric positive definite and factorised by sparse LDLᵀ (Eigen,
+// AMD ordering). Aggregation, restriction and the coarse solve are serial and in a fixed order: deterministic.
+class TwoLevelConjugateGradient final : public PressureSolver {
+ public:
+  SolveResult solve(const PoissonSystem& s, std::vector<double>& x, double tolerance,
+                    int max_iterations) override {
+    SolveResult out;
+    double bnorm = 0.0;
+    if (solved_trivially(s, x, bnorm, out)) return out;
+    const std::int64_t n = s.rows();
+    jacobi_inverse_diagonal(s, inv_diag_);
+    coarse_ok_ = setup_coarse(s);
+    r_.resize(n); z_.resize(n); p_.resize(n); q_.resize(n);
+    multiply(s, x, r_);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) r_[i] = s.rhs[i] - r_[i];
+    precondition(r_, z_);
+    p_ = z_;
+    double rz = dot(r_, z_);
+    double rnorm = std::sqrt(dot(r_, r_));
+    const double target = tolerance * bnorm;
+    int it = 0;
+    while (rnorm > target && it < max_iterations) {
+      multiply(s, p_, q_);
+      const double pq = dot(p_, q_);
+      if (!(pq > 0.0)) break;
+      const double alpha = rz / pq;
+#pragma omp parallel for schedule(static)
+      for (std::int64_t i = 0; i < n; ++i) {
+        x[i] += alpha * p_[i];
+        r_[i] -= alpha * q_[i];
+      }
+      precondition(r_, z_);
+      const double rz_new = dot(r_, z_);
+      const double beta = rz_new / rz;
+      rz = rz_new;
+#pragma omp parallel for schedule(static)
+      for (std::int64_t i = 0; i < n; ++i) p_[i] = z_[i] + beta * p_[i];
+      rnorm = std::sqrt(dot(r_, r_));
+      ++it;
+    }
+    finish(s, x, it, bnorm, tolerance, q_, out);
+    return out;
+  }
+  std::string name() const override { return "cg-two-level"; }
+
+ private:
+  // Aggregates, members grouped by aggregate (member_start/member), and the factorised coarse matrix.
+  bool setup_coarse(const PoissonSystem& s) {
+    const std::int64_t n = s.rows();
+    aggregate_.assign(static_cast<std::size_t>(n), -1);
+    std::int32_t nc = 0;
+    for (std::int64_t i = 0; i < n; ++i) {
+      if (aggregate_[i] >= 0) continue;
+      bool free = true;
+      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1] && free; ++e) free = aggregate_[s.column[e]] < 0;
+      if (!free) continue;
+      aggregate_[i] = nc;
+      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e) aggregate_[s.column[e]] = nc;
+      ++nc;
+    }
+    for (std::int64_t i = 0; i < n; ++i) {
+      if (aggregate_[i] >= 0) continue;
+      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1] && aggregate_[i] < 0; ++e)
+        aggregate_[i] = aggregate_[s.column[e]];
+      if (aggregate_[i] < 0) aggregate_[i] = nc++;
+    }
+    member_start_.assign(static_cast<std::size_t>(nc) + 1, 0);
+    for (std::int64_t i = 0; i < n; ++i) ++member_start_[aggregate_[i] + 1];
+    for (std::int32_t a = 0; a < nc; ++a) member_start_[a + 1] += member_start_[a];
+    member_.resize(static_cast<std::size_t>(n));
+    std::vector<std::int64_t> fill(member_start_.begin(), member_start_.end() - 1);
+    for (std::int64_t i = 0; i < n; ++i) member_[fill[aggregate_[i]]++] = i;
+    // A_c = Pᵀ A P, one coarse row (= column: symmetric) at a time through a dense accumulator.
+    std::vector<double> acc(static_cast<std::size_t>(nc), 0.0);
+    std::vector<std::int32_t> touched;
+    std::vector<int> outer(static_cast<std::size_t>(nc) + 1, 0);
+    std::vector<int> inner;
+    std::vector<double> values;
+    for (std::int32_t a = 0; a < nc; ++a) {
+      touched.clear();
+      auto add = [&](std::int32_t b, double v) {
+        if (acc[b] == 0.0) touched.push_back(b);
+        acc[b] += v;
+        if (acc[b] == 0.0) acc[b] = 1e-300;  // keep it marked as touched
+      };
+      for (std::int64_t k = member_start_[a]; k < member_start_[a + 1]; ++k) {
+        const std::int64_t i = member_[k];
+        add(a, s.diagonal[i]);
+        for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e)
+          add(aggregate_[s.column[e]], static_cast<double>(s.value[e]));
+      }
+      std::sort(touched.begin(), touched.end());
+      for (std::int32_t b : touched) {
+        inner.push_back(b);
+        values.push_back(acc[b]);
+        acc[b] = 0.0;
+      }
+      outer[a + 1] = static_cast<int>(inner.size());
+    }
+    const Eigen::Map<const Eigen::SparseMatrix<double>> Ac(nc, nc, static_cast<Eigen::Index>(inner.size()),
+                                                           outer.data(), inner.data(), values.data());
+    coarse_.compute(Ac);
+    coarse_rhs_.resize(nc);
+    return coarse_.info() == Eigen::Success;
+  }
+
+  void precondition(const std::vector<double>& r, std::vector<double>& z) {
+    const auto n = static_cast<std::int64_t>(r.size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) z[i] = inv_diag_[i] * r[i];
+    if (!coarse_ok_) return;
+    const auto nc = static_cast<std::int64_t>(coarse_rhs_.size());
+    for (std::int64_t a = 0; a < nc; ++a) {
+      double sum = 0.0;
+      for (std::int64_t k = member_start_[a]; k < member_start_[a + 1]; ++k) sum += r[member_[k]];
+      coarse_rhs_[a] = sum;
+    }
+    coarse_solution_ = coarse_.solve(coarse_rhs_);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) z[i] += coarse_solution_[aggregate_[i]];
+  }
+
+  std::vector<double> inv_diag_, r_, z_, p_, q_;
+  std::vector<std::int32_t> aggregate_;
+  std::vector<std::int64_t> member_start_, member_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse_;
+  Eigen::VectorXd coarse_rhs_, coarse_solution_;
+  bool coarse_ok_ = false;
+};
+
 class IlutBiCGStab final : public PressureSolver {
  public:
   SolveResult solve(const PoissonSystem& s, std::vector<double>& x, double tolerance,
@@ -248,6 +386,7 @@ std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverType type) {
   switch (type) {
     case PressureSolverType::BiCGStabIlu: return std::make_unique<IlutBiCGStab>();
     case PressureSolverType::BiCGStabJacobi: return std::make_unique<JacobiBiCGStab>();
+    case PressureSolverType::TwoLevelConjugateGradient: return std::make_unique<TwoLevelConjugateGradient>();
     case PressureSolverType::ConjugateGradientJacobi: break;
   }
   return std::make_unique<JacobiConjugateGradient>();

@@ -56,6 +56,7 @@ int run_bench(const BenchOptions& o) {
     geometry::SeedResult seed = geometry::seed_particles(s);
     const sim::PressureSolverType type = o.pressure_solver == "bicgstab"        ? sim::PressureSolverType::BiCGStabJacobi
                                          : o.pressure_solver == "bicgstab-ilut" ? sim::PressureSolverType::BiCGStabIlu
+                                         : o.pressure_solver == "cg-two-level" ? sim::PressureSolverType::TwoLevelConjugateGradient
                                                                                 : sim::PressureSolverType::ConjugateGradientJacobi;
     sim::IsphSolver solver(make_isph_config(s, seed), sim::make_pressure_solver(type));
     sim::Particles& p = seed.particles;

@@ -220,8 +220,9 @@ int run_main(int argc, char** argv) {
   bench->add_option("--threads", bench_args.threads, "OpenMP threads (default: all)")
       ->check(CLI::NonNegativeNumber)
       ->type_name("N");
-  bench->add_option("--pressure-solver", bench_args.pressure_solver, "cg (default), bicgstab or bicgstab-ilut")
-      ->check(CLI::IsMember({"cg", "bicgstab", "bicgstab-ilut"}));
+  bench->add_option("--pressure-solver", bench_args.pressure_solver,
+                    "cg-two-level (default, as runs use), cg (Jacobi), bicgstab or bicgstab-ilut")
+      ->check(CLI::IsMember({"cg", "bicgstab", "bicgstab-ilut", "cg-two-level"}));
 
   try {
     app.parse(argc, argv);

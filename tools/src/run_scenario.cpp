@@ -251,7 +251,7 @@ void Run::seed_and_build_solver() {
   for (const std::string& line : describe_case(prepared)) progress_.info(line);
   seed_ = std::move(prepared.seed);
   const sim::IsphConfig config = make_isph_config(scenario_, seed_);
-  auto pressure_solver = sim::make_pressure_solver(sim::PressureSolverType::ConjugateGradientJacobi);
+  auto pressure_solver = sim::make_pressure_solver(sim::PressureSolverType::TwoLevelConjugateGradient);
   pressure_solver_name_ = pressure_solver->name();
   solver_ = std::make_unique<sim::IsphSolver>(config, std::move(pressure_solver));
   scenarios::Scenario with_node_gauges = scenario_;

@@ -32,7 +32,7 @@ IsphSolver::IsphSolver(IsphConfig config, std::unique_ptr<PressureSolver> pressu
       kernel_(config.kernel, config.h, config.dimension),
       n0_(lattice_number_density(kernel_, config.dx)),
       pressure_solver_(pressure_solver ? std::move(pressure_solver)
-                                       : make_pressure_solver(PressureSolverType::ConjugateGradientJacobi)) {}
+                                       : make_pressure_solver(PressureSolverType::TwoLevelConjugateGradient)) {}
 
 IsphSolver::~IsphSolver() = default;
 

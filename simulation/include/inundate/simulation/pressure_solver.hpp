@@ -39,7 +39,7 @@ class PressureSolver {
   virtual std::string name() const = 0;
 };
 
-enum class PressureSolverType { ConjugateGradientJacobi, BiCGStabJacobi, BiCGStabIlu };
+enum class PressureSolverType { ConjugateGradientJacobi, BiCGStabJacobi, BiCGStabIlu, TwoLevelConjugateGradient };
 std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverType type);
 
 }  // namespace inundate::sim

@@ -10,7 +10,7 @@ struct BenchOptions {
   std::vector<long> particles{100000, 1000000};
   int steps = 5;
   int threads = 0;
-  std::string pressure_solver = "cg";  // cg | bicgstab | bicgstab-ilut
+  std::string pressure_solver = "cg-two-level";  // cg-two-level | cg | bicgstab | bicgstab-ilut
 };
 
 int run_bench(const BenchOptions& options);
