@@ -140,6 +140,54 @@ class JacobiBiCGStab final : public PressureSolver {
 
 // Conjugate gradients with a Jacobi preconditioner (Hestenes & Stiefel 1952), for the symmetric positive
 // definite system that the fluid-only PPE is; same deterministic reductions as above.
+// Preconditioned conjugate gradients (Hestenes & Stiefel 1952) for the symmetric positive definite system that the
+// fluid-only PPE is: `precondition(r, z)` applies M⁻¹; reductions as above. Work vectors are the caller's.
+template <class Precondition>
+SolveResult preconditioned_cg(const PoissonSystem& s, std::vector<double>& x, double tolerance, int max_iterations,
+                              double bnorm, Precondition&& precondition, std::vector<double>& r,
+                              std::vector<double>& z, std::vector<double>& p, std::vector<double>& q) {
+  SolveResult out;
+  const std::int64_t n = s.rows();
+  r.resize(n); z.resize(n); p.resize(n); q.resize(n);
+  multiply(s, x, r);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) r[i] = s.rhs[i] - r[i];
+  precondition(r, z);
+  p = z;
+  double rz = dot(r, z);
+  double rnorm = std::sqrt(dot(r, r));
+  const double target = tolerance * bnorm;
+  int it = 0;
+  while (rnorm > target && it < max_iterations) {
+    multiply(s, p, q);
+    const double pq = dot(p, q);
+    if (!(pq > 0.0)) break;  // not positive definite along p: give up, reported as not converged
+    const double alpha = rz / pq;
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      x[i] += alpha * p[i];
+      r[i] -= alpha * q[i];
+    }
+    precondition(r, z);
+    const double rz_new = dot(r, z);
+    const double beta = rz_new / rz;
+    rz = rz_new;
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+    rnorm = std::sqrt(dot(r, r));
+    ++it;
+  }
+  finish(s, x, it, bnorm, tolerance, q, out);
+  return out;
+}
+
+// z = D⁻¹ r.
+void apply_jacobi(const std::vector<double>& inv_diag, const std::vector<double>& r, std::vector<double>& z) {
+  const auto n = static_cast<std::int64_t>(r.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) z[i] = inv_diag[i] * r[i];
+}
+
 class JacobiConjugateGradient final : public PressureSolver {
  public:
   SolveResult solve(const PoissonSystem& s, std::vector<double>& x, double tolerance,
@@ -147,41 +195,10 @@ class JacobiConjugateGradient final : public PressureSolver {
     SolveResult out;
     double bnorm = 0.0;
     if (solved_trivially(s, x, bnorm, out)) return out;
-    const std::int64_t n = s.rows();
     jacobi_inverse_diagonal(s, inv_diag_);
-    r_.resize(n); z_.resize(n); p_.resize(n); q_.resize(n);
-    multiply(s, x, r_);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
-      r_[i] = s.rhs[i] - r_[i];
-      z_[i] = inv_diag_[i] * r_[i];
-      p_[i] = z_[i];
-    }
-    double rz = dot(r_, z_);
-    double rnorm = std::sqrt(dot(r_, r_));
-    const double target = tolerance * bnorm;
-    int it = 0;
-    while (rnorm > target && it < max_iterations) {
-      multiply(s, p_, q_);
-      const double pq = dot(p_, q_);
-      if (!(pq > 0.0)) break;  // not positive definite along p: give up, reported as not converged
-      const double alpha = rz / pq;
-#pragma omp parallel for schedule(static)
-      for (std::int64_t i = 0; i < n; ++i) {
-        x[i] += alpha * p_[i];
-        r_[i] -= alpha * q_[i];
-        z_[i] = inv_diag_[i] * r_[i];
-      }
-      const double rz_new = dot(r_, z_);
-      const double beta = rz_new / rz;
-      rz = rz_new;
-#pragma omp parallel for schedule(static)
-      for (std::int64_t i = 0; i < n; ++i) p_[i] = z_[i] + beta * p_[i];
-      rnorm = std::sqrt(dot(r_, r_));
-      ++it;
-    }
-    finish(s, x, it, bnorm, tolerance, q_, out);
-    return out;
+    return preconditioned_cg(
+        s, x, tolerance, max_iterations, bnorm,
+        [&](const std::vector<double>& r, std::vector<double>& z) { apply_jacobi(inv_diag_, r, z); }, r_, z_, p_, q_);
   }
   std::string name() const override { return "cg-jacobi"; }
 
@@ -202,40 +219,11 @@ class TwoLevelConjugateGradient final : public PressureSolver {
     SolveResult out;
     double bnorm = 0.0;
     if (solved_trivially(s, x, bnorm, out)) return out;
-    const std::int64_t n = s.rows();
     jacobi_inverse_diagonal(s, inv_diag_);
     coarse_ok_ = setup_coarse(s);
-    r_.resize(n); z_.resize(n); p_.resize(n); q_.resize(n);
-    multiply(s, x, r_);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) r_[i] = s.rhs[i] - r_[i];
-    precondition(r_, z_);
-    p_ = z_;
-    double rz = dot(r_, z_);
-    double rnorm = std::sqrt(dot(r_, r_));
-    const double target = tolerance * bnorm;
-    int it = 0;
-    while (rnorm > target && it < max_iterations) {
-      multiply(s, p_, q_);
-      const double pq = dot(p_, q_);
-      if (!(pq > 0.0)) break;
-      const double alpha = rz / pq;
-#pragma omp parallel for schedule(static)
-      for (std::int64_t i = 0; i < n; ++i) {
-        x[i] += alpha * p_[i];
-        r_[i] -= alpha * q_[i];
-      }
-      precondition(r_, z_);
-      const double rz_new = dot(r_, z_);
-      const double beta = rz_new / rz;
-      rz = rz_new;
-#pragma omp parallel for schedule(static)
-      for (std::int64_t i = 0; i < n; ++i) p_[i] = z_[i] + beta * p_[i];
-      rnorm = std::sqrt(dot(r_, r_));
-      ++it;
-    }
-    finish(s, x, it, bnorm, tolerance, q_, out);
-    return out;
+    return preconditioned_cg(
+        s, x, tolerance, max_iterations, bnorm,
+        [&](const std::vector<double>& r, std::vector<double>& z) { precondition(r, z); }, r_, z_, p_, q_);
   }
   std::string name() const override { return "cg-two-level"; }
 
@@ -302,8 +290,7 @@ class TwoLevelConjugateGradient final : public PressureSolver {
 
   void precondition(const std::vector<double>& r, std::vector<double>& z) {
     const auto n = static_cast<std::int64_t>(r.size());
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) z[i] = inv_diag_[i] * r[i];
+    apply_jacobi(inv_diag_, r, z);
     if (!coarse_ok_) return;
     const auto nc = static_cast<std::int64_t>(coarse_rhs_.size());
     for (std::int64_t a = 0; a < nc; ++a) {
