@@ -115,11 +115,10 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
 #pragma omp parallel reduction(+ : pairs)
     {
       std::vector<std::uint32_t> scratch;
-      std::vector<std::int64_t> counts(n + 1, 0);
 #pragma omp for schedule(dynamic, 4096)
       for (std::size_t i = 0; i < n; ++i) {
         scratch.clear();
-        neighbours_of_range(x, g, r2, reach, dimension, owners, i, i + 1, scratch, counts);
+        neighbours_of_range(x, g, r2, reach, dimension, owners, i, i + 1, scratch, out.offset);  // rewritten below
         pairs += scratch.size();
       }
     }

@@ -138,8 +138,6 @@ class JacobiBiCGStab final : public PressureSolver {
   std::vector<double> inv_diag_, r_, r0_, p_, v_, y_, z_, t_;
 };
 
-// Conjugate gradients with a Jacobi preconditioner (Hestenes & Stiefel 1952), for the symmetric positive
-// definite system that the fluid-only PPE is; same deterministic reductions as above.
 // Preconditioned conjugate gradients (Hestenes & Stiefel 1952) for the symmetric positive definite system that the
 // fluid-only PPE is: `precondition(r, z)` applies M⁻¹; reductions as above. Work vectors are the caller's.
 template <class Precondition>
@@ -188,44 +186,28 @@ void apply_jacobi(const std::vector<double>& inv_diag, const std::vector<double>
   for (std::int64_t i = 0; i < n; ++i) z[i] = inv_diag[i] * r[i];
 }
 
-class JacobiConjugateGradient final : public PressureSolver {
+// Conjugate gradients with Jacobi (cg-jacobi) or with a two-level additive preconditioner, M⁻¹ = D⁻¹ + P A_c⁻¹ Pᵀ
+// (cg-two-level): Jacobi for the rough error and an exact solve on aggregates for the smooth error that Jacobi-CG
+// spends most of its iterations on (the pressure's long waves across the water). P is constant on each aggregate
+// (unsmoothed aggregation, after Vaněk, Mandel & Brezina 1996): greedy over the matrix graph, a row and all its
+// still free neighbours, leftovers joined to a neighbouring aggregate; A_c = Pᵀ A P is symmetric positive definite
+// and factorised by sparse LDLᵀ (Eigen, AMD ordering). Aggregation, restriction and the coarse solve are serial and
+// in a fixed order: deterministic.
+class ConjugateGradient final : public PressureSolver {
  public:
+  explicit ConjugateGradient(bool two_level) : two_level_(two_level) {}
   SolveResult solve(const PoissonSystem& s, std::vector<double>& x, double tolerance,
                     int max_iterations) override {
     SolveResult out;
     double bnorm = 0.0;
     if (solved_trivially(s, x, bnorm, out)) return out;
     jacobi_inverse_diagonal(s, inv_diag_);
-    return preconditioned_cg(
-        s, x, tolerance, max_iterations, bnorm,
-        [&](const std::vector<double>& r, std::vector<double>& z) { apply_jacobi(inv_diag_, r, z); }, r_, z_, p_, q_);
-  }
-  std::string name() const override { return "cg-jacobi"; }
-
- private:
-  std::vector<double> inv_diag_, r_, z_, p_, q_;
-};
-
-// Conjugate gradients with a two-level additive preconditioner, M⁻¹ = D⁻¹ + P A_c⁻¹ Pᵀ: Jacobi for the rough error
-// and an exact solve on aggregates for the smooth error that Jacobi-CG spends most of its iterations on (the
-// pressure's long waves across the water). P is constant on each aggregate (unsmoothed aggregation, after Vaněk,
-// Mandel & Brezina 1996): greedy over the matrix graph, a row and all its still free neighbours, leftovers joined
-// to a neighbouring aggregate; A_c = Pᵀ A P is symmetric positive definite and factorised by sparse LDLᵀ (Eigen,
-// AMD ordering). Aggregation, restriction and the coarse solve are serial and in a fixed order: deterministic.
-class TwoLevelConjugateGradient final : public PressureSolver {
- public:
-  SolveResult solve(const PoissonSystem& s, std::vector<double>& x, double tolerance,
-                    int max_iterations) override {
-    SolveResult out;
-    double bnorm = 0.0;
-    if (solved_trivially(s, x, bnorm, out)) return out;
-    jacobi_inverse_diagonal(s, inv_diag_);
-    coarse_ok_ = setup_coarse(s);
+    coarse_ok_ = two_level_ && setup_coarse(s);
     return preconditioned_cg(
         s, x, tolerance, max_iterations, bnorm,
         [&](const std::vector<double>& r, std::vector<double>& z) { precondition(r, z); }, r_, z_, p_, q_);
   }
-  std::string name() const override { return "cg-two-level"; }
+  std::string name() const override { return two_level_ ? "cg-two-level" : "cg-jacobi"; }
 
  private:
   // Aggregates, members grouped by aggregate (member_start/member), and the factorised coarse matrix.
@@ -308,6 +290,7 @@ class TwoLevelConjugateGradient final : public PressureSolver {
   std::vector<std::int64_t> member_start_, member_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse_;
   Eigen::VectorXd coarse_rhs_, coarse_solution_;
+  bool two_level_ = true;
   bool coarse_ok_ = false;
 };
 
@@ -373,10 +356,10 @@ std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverType type) {
   switch (type) {
     case PressureSolverType::BiCGStabIlu: return std::make_unique<IlutBiCGStab>();
     case PressureSolverType::BiCGStabJacobi: return std::make_unique<JacobiBiCGStab>();
-    case PressureSolverType::TwoLevelConjugateGradient: return std::make_unique<TwoLevelConjugateGradient>();
-    case PressureSolverType::ConjugateGradientJacobi: break;
+    case PressureSolverType::ConjugateGradientJacobi: return std::make_unique<ConjugateGradient>(false);
+    case PressureSolverType::TwoLevelConjugateGradient: break;
   }
-  return std::make_unique<JacobiConjugateGradient>();
+  return std::make_unique<ConjugateGradient>(true);
 }
 
 }  // namespace inundate::sim
