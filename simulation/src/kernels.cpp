@@ -18,6 +18,9 @@ Kernel::Kernel(KernelType type, double h, int dimension) : type_(type), h_(h), d
       sigma_ = dimension == 2 ? 10.0 / (7.0 * pi * h * h) : 1.0 / (pi * h * h * h);
       break;
   }
+  inv_h_ = 1.0 / h;
+  sigma_over_h2_ = sigma_ / (h * h);
+  gradient_scale_ = -5.0 * sigma_over_h2_;
 }
 
 double lattice_number_density(const Kernel& kernel, double dx) {

@@ -61,17 +61,23 @@ CellGrid build_cell_grid(const std::vector<Vec3>& x, double cell, int dimension)
 namespace {
 
 // Appends the neighbours of particles [begin, end) to `out` and writes each row's length to counts[i + 1].
-void neighbours_of_range(const std::vector<Vec3>& x, const CellGrid& g, double r2, int reach, int dimension,
-                         const std::vector<std::uint8_t>* owners, std::size_t begin, std::size_t end,
-                         std::vector<std::uint32_t>& out, std::vector<std::int64_t>& counts) {
+// `xs` holds the positions in the grid's sorted order, so that the candidates of a row of cells are read
+// contiguously; each candidate is written and kept or overwritten without a branch (the cell rows are
+// contiguous ranges of the sorted array, three cells each in 3D).
+void neighbours_of_range(const std::vector<Vec3>& x, const std::vector<Vec3>& xs, const CellGrid& g, double r2,
+                         int reach, int dimension, const std::vector<std::uint8_t>* owners, std::size_t begin,
+                         std::size_t end, std::vector<std::uint32_t>& out, std::vector<std::int64_t>& counts) {
   const int kz = dimension == 3 ? reach : 0;
+  constexpr int kMaxRanges = 64;
+  std::uint32_t range_start[kMaxRanges], range_end[kMaxRanges];
   for (std::size_t i = begin; i < end; ++i) {
     if (owners && !(*owners)[i]) continue;  // an empty row (counts[i + 1] stays 0)
     const Vec3 xi = x[i];
     const int ci = std::clamp(static_cast<int>(std::floor((xi.x - g.origin.x) / g.cell)), 0, g.nx - 1);
     const int cj = std::clamp(static_cast<int>(std::floor((xi.y - g.origin.y) / g.cell)), 0, g.ny - 1);
     const int ck = std::clamp(static_cast<int>(std::floor((xi.z - g.origin.z) / g.cell)), 0, g.nz - 1);
-    const std::size_t before = out.size();
+    int ranges = 0;
+    std::size_t candidates = 0;
     for (int dk = -kz; dk <= kz; ++dk) {
       const int k = ck + dk;
       if (k < 0 || k >= g.nz) continue;
@@ -80,16 +86,25 @@ void neighbours_of_range(const std::vector<Vec3>& x, const CellGrid& g, double r
         if (j < 0 || j >= g.ny) continue;
         const std::size_t row = (static_cast<std::size_t>(k) * g.ny + j) * g.nx;
         const int i0 = std::max(ci - reach, 0), i1 = std::min(ci + reach, g.nx - 1);
-        // cells i0..i1 of one row are contiguous in the sorted array
-        const std::uint32_t s = g.cell_start[row + i0], e = g.cell_start[row + i1 + 1];
-        for (std::uint32_t q = s; q < e; ++q) {
-          const std::uint32_t jdx = g.sorted[q];
-          if (jdx == i) continue;
-          if (norm2(x[jdx] - xi) < r2) out.push_back(jdx);
-        }
+        range_start[ranges] = g.cell_start[row + i0];
+        range_end[ranges] = g.cell_start[row + i1 + 1];
+        candidates += range_end[ranges] - range_start[ranges];
+        ++ranges;
       }
     }
-    counts[i + 1] = static_cast<std::int64_t>(out.size() - before);
+    const std::size_t before = out.size();
+    out.resize(before + candidates);
+    std::uint32_t* w = out.data() + before;
+    std::size_t kept = 0;
+    const auto self = static_cast<std::uint32_t>(i);
+    for (int r = 0; r < ranges; ++r)
+      for (std::uint32_t q = range_start[r]; q < range_end[r]; ++q) {
+        const std::uint32_t jdx = g.sorted[q];
+        w[kept] = jdx;
+        kept += static_cast<std::size_t>((norm2(xs[q] - xi) < r2) & (jdx != self));
+      }
+    out.resize(before + kept);
+    counts[i + 1] = static_cast<std::int64_t>(kept);
   }
 }
 
@@ -100,6 +115,8 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
   // Cells may be smaller than the radius: the stencil reaches ceil(radius/cell) cells each way. (Cells of
   // half the radius visit fewer candidates, but measured no faster at 10^6 particles on 2 cores.)
   const int reach = static_cast<int>(std::ceil(radius / g.cell - 1e-9));
+  if ((2 * reach + 1) * (dimension == 3 ? 2 * reach + 1 : 1) > 64)
+    throw std::invalid_argument("neighbour list: cells smaller than a third of the radius");
   const std::size_t n = x.size();
   const double r2 = radius * radius;
   out.radius = radius;
@@ -108,6 +125,9 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
   // in order. So the only other memory is the buffers (a few MB), where per-thread lists for the whole range
   // doubled the list's memory while they were copied (the process's peak at 10^6 particles). The index keeps
   // its capacity from the last step, 20% more than that step's pairs; the first call counts them first.
+  std::vector<Vec3> xs(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t q = 0; q < n; ++q) xs[q] = x[g.sorted[q]];
   const std::size_t previous = out.index.size();
   out.index.clear();
   if (previous == 0 && out.index.capacity() == 0) {
@@ -118,7 +138,7 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
 #pragma omp for schedule(dynamic, 4096)
       for (std::size_t i = 0; i < n; ++i) {
         scratch.clear();
-        neighbours_of_range(x, g, r2, reach, dimension, owners, i, i + 1, scratch, out.offset);  // rewritten below
+        neighbours_of_range(x, xs, g, r2, reach, dimension, owners, i, i + 1, scratch, out.offset);  // rewritten below
         pairs += scratch.size();
       }
     }
@@ -127,9 +147,9 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
     std::vector<std::uint32_t>().swap(out.index);  // freed before the new block: no copy, no overlap
     out.index.reserve(previous + previous / 5);
   }
-  constexpr std::size_t kChunk = 2048;
+  constexpr std::size_t kChunk = 1024;
   const int nthreads = omp_get_max_threads();
-  const std::size_t per_round = static_cast<std::size_t>(8 * nthreads);
+  const std::size_t per_round = static_cast<std::size_t>(4 * nthreads);
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   std::vector<std::vector<std::uint32_t>> buffer(per_round);
   for (std::size_t first = 0; first < chunks; first += per_round) {
@@ -138,7 +158,7 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
     for (std::size_t c = first; c < last; ++c) {
       std::vector<std::uint32_t>& mine = buffer[c - first];
       mine.clear();
-      neighbours_of_range(x, g, r2, reach, dimension, owners, c * kChunk, std::min(n, (c + 1) * kChunk), mine,
+      neighbours_of_range(x, xs, g, r2, reach, dimension, owners, c * kChunk, std::min(n, (c + 1) * kChunk), mine,
                           out.offset);
     }
     for (std::size_t c = first; c < last; ++c)

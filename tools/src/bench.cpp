@@ -49,8 +49,8 @@ int run_bench(const BenchOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   std::printf("inundate bench: 3D dam break, %d steps per size, %d threads, pressure solver %s\n", o.steps,
               omp_get_max_threads(), o.pressure_solver.c_str());
-  std::printf("%10s %8s %10s %10s %10s %10s %10s %8s %12s %10s\n", "particles", "dx[mm]", "step[s]", "neigh[s]",
-              "ppe_asm[s]", "ppe_sol[s]", "other[s]", "ppe_it", "pairs/s", "B/particle");
+  std::printf("%10s %8s %9s %10s %10s %10s %10s %10s %8s %12s %10s\n", "particles", "dx[mm]", "first[s]", "step[s]",
+              "neigh[s]", "ppe_asm[s]", "ppe_sol[s]", "other[s]", "ppe_it", "pairs/s", "B/particle");
   for (long target : o.particles) {
     const scenarios::Scenario s = dam_break_3d(target);
     geometry::SeedResult seed = geometry::seed_particles(s);
@@ -62,20 +62,30 @@ int run_bench(const BenchOptions& o) {
     sim::Particles& p = seed.particles;
     sim::PhaseTimes times;
     double iterations = 0.0, pairs = 0.0;
+    // The first step is timed on its own: it touches every work array's pages for the first time, counts the
+    // neighbour pairs before it lists them and reorders the particles, which later steps do not (or every 20th).
+    const auto t_first = std::chrono::steady_clock::now();
+    {
+      sim::PhaseTimes first_times;
+      solver.step(p, solver.stable_time_step(p), 0, first_times);
+    }
+    const double first = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_first).count();
     const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < o.steps; ++k) {
+    for (int k = 1; k <= o.steps; ++k) {
       const sim::StepReport r = solver.step(p, solver.stable_time_step(p), k, times);
       iterations += r.ppe_iterations;
       pairs += static_cast<double>(solver.neighbours().pairs());
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double n = static_cast<double>(p.size()), steps = o.steps;
-    std::printf("%10.0f %8.2f %10.3f %10.3f %10.3f %10.3f %10.3f %8.1f %12.3e %10.0f\n", n, s.dx * 1e3, wall / steps,
+    std::printf("%10.0f %8.2f %9.3f %10.3f %10.3f %10.3f %10.3f %10.3f %8.1f %12.3e %10.0f\n", n, s.dx * 1e3, first, wall / steps,
                 times.neighbours / steps, times.ppe_assembly / steps, times.ppe_solve / steps, times.other / steps,
                 iterations / steps, pairs / times.neighbours, peak_rss_bytes() / n);
     std::fflush(stdout);
   }
-  std::printf("step = whole ISPH step; pairs/s = neighbour pairs found per second of neighbour search;\n"
+  std::printf("first = the first step (first touch of every array, pairs counted, particles reordered); the\n"
+              "columns after it are the means over the steps after the first;\n"
+              "step = whole ISPH step; pairs/s = neighbour pairs found per second of neighbour search;\n"
               "B/particle = peak resident memory of the process / particles of that size (peak so far).\n");
   return 0;
 }

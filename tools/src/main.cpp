@@ -214,7 +214,7 @@ int run_main(int argc, char** argv) {
   bench->add_option("--particles", bench_args.particles, "particle counts (default: 100000 1000000)")
       ->check(CLI::PositiveNumber)
       ->type_name("N ...");
-  bench->add_option("--steps", bench_args.steps, "steps per case (default: 5)")
+  bench->add_option("--steps", bench_args.steps, "timed steps per case after the first (default: 5)")
       ->check(CLI::PositiveNumber)
       ->type_name("K");
   bench->add_option("--threads", bench_args.threads, "OpenMP threads (default: all)")

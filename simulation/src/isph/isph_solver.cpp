@@ -65,7 +65,7 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
     // particle's, scatter_pressure). In a city most particles are dummies deep in the ground and buildings.
     owners_.resize(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) owners_[i] = p.kind[i] != Kind::Dummy;
-    const CellGrid g = build_cell_grid(p.position, support, dim);
+    const CellGrid g = build_cell_grid(p.position, 0.5 * support, dim);
     build_neighbour_list(p.position, g, support, dim, list_, &owners_);
   }
   times.neighbours += seconds_since(t0);
@@ -78,8 +78,8 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
   StepReport report;
   report.dt = dt;
 
-  isph::number_density(p.position, c, number_density_);
-  report.free_surface = isph::detect_free_surface(p, number_density_, c, surface_);
+  report.free_surface = isph::kernel_sums(p, c, number_density_, surface_, L_);
+  report.free_surface += isph::complete_free_surface(p, number_density_, c, surface_);
   double volume_error = 0.0, volume_error_sum = 0.0, volume_sum = 0.0;
   std::int64_t interior = 0;
 #pragma omp parallel for schedule(static) reduction(max : volume_error) reduction(+ : volume_error_sum, volume_sum, interior)
@@ -96,9 +96,9 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
   report.interior_volume_error =
       interior > 0 ? std::abs(volume_sum / static_cast<double>(interior) - 1.0) : 0.0;
 
-  std::vector<isph::Mat3> L;
   const bool corrected = config_.kernel_gradient_correction;
-  isph::gradient_correction(p.position, p, c, corrected ? std::vector<std::uint8_t>{} : surface_, L);
+  isph::gradient_correction(p, c, corrected ? std::vector<std::uint8_t>{} : surface_, L_);
+  const std::vector<isph::Mat3>& L = L_;
   const std::vector<isph::Mat3>* Lp = corrected ? &L : nullptr;
 
   eddy_viscosity_.clear();
@@ -142,17 +142,20 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
     throw SimulationFailure(m.str(), worst(score, 100));
   }
 
-  std::vector<double> pressure;
+  std::vector<double>& pressure = pressure_;
   isph::scatter_pressure(p, unknown_, solution_, u_star_, c, dt, pressure);
   isph::pressure_gradient(p, pressure, L, surface_, corrected, u_star_, dt, c, grad_p_);
   // Before the fluid velocities and positions change: the reaction of the same pair terms on body particles.
   if (p.count(Kind::Body) > 0)
     isph::solid_reaction_forces(p, pressure, L, surface_, corrected, u_star_, eddy_viscosity_, dt, c, body_force_);
   else
-    body_force_.assign(p.size(), Vec3{});
+    std::vector<Vec3>().swap(body_force_);  // none: no memory for it
 
   // Corrector (Asai et al. 2012, step 3): uⁿ⁺¹ = u* − (Δt/ρ0) ∇pⁿ⁺¹, xⁿ⁺¹ = xⁿ + Δt uⁿ⁺¹.
-  std::vector<Vec3> x_new = p.position;
+  std::vector<Vec3>& x_new = x_new_;
+  x_new.resize(p.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < N; ++i) x_new[i] = p.position[i];
   std::vector<Vec3>& u_new = u_star_;
   const double scale = dt / config_.density;
 #pragma omp parallel for schedule(static)
@@ -161,11 +164,12 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
     u_new[i] -= grad_p_[i] * scale;
     x_new[i] += u_new[i] * dt;
   }
-  if (config_.shifting) isph::shift_particles(p, x_new, u_new, surface_, Lp, c, dt);
+  if (config_.shifting) isph::shift_particles(p, x_new, u_new, surface_, Lp, c, dt, grad_p_, shift_du_);  // ∇p is spent
   if (constraint_) constraint_(p, x_new, u_new);
 
   // Failure checks before anything is committed.
-  std::vector<std::uint8_t> bad(p.size(), 0);
+  std::vector<std::uint8_t>& bad = bad_;
+  bad.assign(p.size(), 0);
   std::int64_t nonfinite = 0, outside = 0;
   double umax2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : nonfinite, outside) reduction(max : umax2)

@@ -24,16 +24,46 @@ void lattice_operator_scales(const Kernel& kernel, double dx, double eta2, doubl
   laplacian_scale = -2.0 * d / lap;
 }
 
-void number_density(const std::vector<Vec3>& x, const StepContext& c, std::vector<double>& n) {
-  const auto N = static_cast<std::int64_t>(x.size());
-  n.resize(x.size());
+std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<double>& n,
+                         std::vector<std::uint8_t>& surface, std::vector<Mat3>& bracket) {
+  const auto N = static_cast<std::int64_t>(p.size());
+  const std::vector<Vec3>& x = p.position;
+  n.resize(p.size());
+  surface.assign(p.size(), 0);
+  bracket.resize(p.size());
   const double w0 = c.kernel.value(0.0);
-#pragma omp parallel for schedule(static)
+  const double limit = c.config.beta * c.n0, sparse = 0.8 * c.n0;
+  const double lopsided = 0.25 * c.surface_asymmetry;
+  std::int64_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::int64_t i = 0; i < N; ++i) {
+    const Vec3 xi = x[i];
     double s = w0;
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) s += c.kernel.value(norm(x[i] - x[c.list.index[q]]));
+    if (p.kind[i] != Kind::Fluid) {
+      for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) s += c.kernel.value(norm(xi - x[c.list.index[q]]));
+      n[i] = s;
+      continue;
+    }
+    Vec3 g{};   // Σ_j ∇W_ij
+    Mat3 m{};   // Σ_j V ∇W_ij ⊗ (x_j − x_i)
+    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+      const Vec3 xij = xi - x[c.list.index[q]];
+      const double r = norm(xij);
+      s += c.kernel.value(r);
+      const Vec3 gw = c.kernel.gradient(xij, r);
+      g += gw;
+      const Vec3 gv = gw * c.volume;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) m[3 * a + b] -= gv[a] * xij[b];
+    }
     n[i] = s;
+    bracket[i] = m;
+    if (s < limit && (s < sparse || norm(g) * c.volume > lopsided)) {
+      surface[i] = 1;
+      ++count;
+    }
   }
+  return count;
 }
 
 double lattice_surface_asymmetry(const Kernel& kernel, double dx) {
@@ -94,30 +124,10 @@ std::int64_t anchor_sealed_groups(const Particles& p, const std::vector<double>&
 
 }  // namespace
 
-std::int64_t detect_free_surface(const Particles& p, const std::vector<double>& n, const StepContext& c,
-                                 std::vector<std::uint8_t>& surface) {
+std::int64_t complete_free_surface(const Particles& p, const std::vector<double>& n, const StepContext& c,
+                                   std::vector<std::uint8_t>& surface) {
   const auto N = static_cast<std::int64_t>(p.size());
-  surface.assign(p.size(), 0);
-  const double limit = c.config.beta * c.n0, sparse = 0.8 * c.n0;
-  const double lopsided = 0.25 * c.surface_asymmetry;
   std::int64_t count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : count)
-  for (std::int64_t i = 0; i < N; ++i) {
-    if (p.kind[i] != Kind::Fluid || !(n[i] < limit)) continue;
-    bool free_surface = n[i] < sparse;
-    if (!free_surface) {
-      Vec3 g{};
-      for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-        const Vec3 xij = p.position[i] - p.position[c.list.index[q]];
-        g += c.kernel.gradient(xij, norm(xij));
-      }
-      free_surface = norm(g) * c.volume > lopsided;
-    }
-    if (free_surface) {
-      surface[i] = 1;
-      ++count;
-    }
-  }
   // Every connected group of interior fluid particles must touch the free surface, or its pressure is fixed
   // only up to a constant (a pure Neumann problem: the PPE is singular). A group that does not — fluid sealed
   // in by walls, or a clump that the criteria above left without surface — gets its sparsest particle as p = 0.

@@ -16,16 +16,21 @@ double shifting_flow_factor(const Particles& p, const std::vector<Vec3>& u, doub
 
 void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u,
                      const std::vector<std::uint8_t>& surface, const std::vector<Mat3>* L, const StepContext& c,
-                     double dt) {
+                     double dt, std::vector<Vec3>& shift, std::vector<Vec3>& du) {
   const auto N = static_cast<std::int64_t>(p.size());
   const double h = c.kernel.h();
   const double scale = c.config.shifting_scaled_by_flow ? shifting_flow_factor(p, u, dt, c) : 1.0;
   if (scale == 0.0) return;
   const double coefficient = c.config.shifting_coefficient * scale * h * h;
   const double max_shift = 0.2 * h;
-  std::vector<Vec3> shift(p.size());
+  shift.resize(p.size());
+  du.resize(p.size());
+  // One pass over each particle's neighbours (cache-warm for the second loop): the shift from ∇C_i, then the
+  // Taylor step of its velocity, both at the unshifted positions; applied to every particle afterwards.
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < N; ++i) {
+    shift[i] = Vec3{};
+    du[i] = Vec3{};
     if (p.kind[i] != Kind::Fluid) continue;
     Vec3 grad_c{};  // ∇C_i = Σ_j V ∇W_ij over every neighbour (solids count as full)
     for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
@@ -46,15 +51,9 @@ void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>
     const double len = norm(dr);
     if (len > max_shift) dr *= max_shift / len;
     shift[i] = dr;
-  }
-  // Taylor step of the velocity, u' = u + (δr·∇)u, with ∇u at the unshifted positions.
-  std::vector<Vec3> du(p.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < N; ++i) {
-    if (p.kind[i] != Kind::Fluid) continue;
-    const Vec3 dr = shift[i];
     if (dr.x == 0.0 && dr.y == 0.0 && dr.z == 0.0) continue;
-    Vec3 dir_derivative{};  // Σ_j V (u_j − u_i) (∇W_ij·δr)
+    // Taylor step of the velocity, u' = u + (δr·∇)u: Σ_j V (u_j − u_i) (∇W_ij·δr), with ∇u at the unshifted positions.
+    Vec3 dir_derivative{};
     Vec3 drl = dr;
     if (L) {  // (L∇W)·δr = ∇W·(Lᵀδr)
       const Mat3& m = (*L)[i];

@@ -37,23 +37,30 @@ double lattice_surface_asymmetry(const Kernel& kernel, double dx);
 void lattice_operator_scales(const Kernel& kernel, double dx, double eta2, double& gradient_scale,
                              double& laplacian_scale);
 
-// n_i = Σ_j W_ij, self included, over every kind.
-void number_density(const std::vector<Vec3>& x, const StepContext& c, std::vector<double>& n);
-
-// Free surface (bit 1 of `surface`): a fluid particle with n_i < β n0 whose neighbourhood is also lopsided,
-// |Σ_j V ∇W_ij| > 0.25 of a flat surface's value — so that fluid which merely expanded a little in the bulk
-// does not switch to p = 0 — or with n_i < 0.8 n0 whatever its neighbourhood (spray, thin films).
-// Fluid particles with a free-surface neighbour get bit 2 ("near the surface", for shifting).
-// Returns the fluid free-surface count.
-std::int64_t detect_free_surface(const Particles& p, const std::vector<double>& n, const StepContext& c,
-                                 std::vector<std::uint8_t>& surface);
-
-// Bonet & Lok (1999) correction matrix L_i = [Σ_j V ∇W_ij ⊗ (x_j - x_i)]⁻¹, the eigenvalues of the bracket held
-// at or above 0.4 so that sparse supports (spray, corners) are not amplified without bound.
 using Mat3 = std::array<double, 9>;
-// Computed for fluid particles with `select[i] != 0` (all fluid when `select` is empty); identity elsewhere.
-void gradient_correction(const std::vector<Vec3>& x, const Particles& p, const StepContext& c,
-                         const std::vector<std::uint8_t>& select, std::vector<Mat3>& L);
+
+// One pass over every particle's neighbours at the step's positions (three passes before, one per quantity):
+//  - n_i = Σ_j W_ij, self included, over every kind;
+//  - the free surface (bit 1 of `surface`): a fluid particle with n_i < β n0 whose neighbourhood is also
+//    lopsided, |Σ_j V ∇W_ij| > 0.25 of a flat surface's value — so that fluid which merely expanded a little in
+//    the bulk does not switch to p = 0 — or with n_i < 0.8 n0 whatever its neighbourhood (spray, thin films);
+//  - for fluid particles the bracket of Bonet & Lok's (1999) correction, M_i = Σ_j V ∇W_ij ⊗ (x_j − x_i), in
+//    `bracket` (gradient_correction inverts it in place).
+// Returns the count of fluid particles flagged free surface.
+std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<double>& n,
+                         std::vector<std::uint8_t>& surface, std::vector<Mat3>& bracket);
+
+// The rest of the free surface after kernel_sums: every connected group of interior fluid must touch it (else its
+// sparsest particle is anchored at p = 0), and fluid particles with a free-surface neighbour get bit 2 ("near the
+// surface", for shifting). Returns the count of anchored particles.
+std::int64_t complete_free_surface(const Particles& p, const std::vector<double>& n, const StepContext& c,
+                                   std::vector<std::uint8_t>& surface);
+
+// Bonet & Lok (1999) correction matrix L_i = M_i⁻¹ (M_i from kernel_sums, replaced in place), the eigenvalues of M_i
+// held at or above 0.4 so that sparse supports (spray, corners) are not amplified without bound. Computed for fluid
+// particles with `select[i] != 0` (all fluid when `select` is empty); identity elsewhere.
+void gradient_correction(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& select,
+                         std::vector<Mat3>& L);
 
 // Smagorinsky eddy viscosity ν_t = (C_s Δx)² √(2 S:S) (METHODS.md, "Turbulence").
 void smagorinsky_viscosity(const Particles& p, const StepContext& c, std::vector<double>& nu_t);
@@ -141,9 +148,10 @@ void solid_reaction_forces(const Particles& p, const std::vector<double>& pressu
 // constant form keeps shifting the particles off the lattice that the pressure holds them on: a still tank
 // (2D, 20 layers) reaches 3.8e-3 m/s by 3 s, 0.36 m/s by 5 s and leaves the tank at 8.5 s (measured
 // 2026-12-17); scaled, it stays under 1.7e-3 m/s for 14 s.
+// `shift` and `du` are work arrays (kept by the caller between steps).
 void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u,
                      const std::vector<std::uint8_t>& surface, const std::vector<Mat3>* L, const StepContext& c,
-                     double dt);
+                     double dt, std::vector<Vec3>& shift, std::vector<Vec3>& du);
 
 // min(1, |u|max Δt / (ε cfl h)) over the fluid particles, ε = kShiftingRestFraction: full strength once the
 // fastest particle covers ε of the CFL distance in a step, fading to none as the water comes to rest. With

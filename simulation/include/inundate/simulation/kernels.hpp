@@ -15,9 +15,10 @@ class Kernel {
   int dimension() const { return dimension_; }
   KernelType type() const { return type_; }
 
-  // W(r). Inline: every operator calls it once per pair (out of line it took 18% of a city step).
+  // W(r). Inline: every operator calls it once per pair (out of line it took 18% of a city step). Reciprocals
+  // instead of divisions: a division per pair and operator was 0.1–0.2 s of a step at 10⁶ particles.
   double value(double r) const {
-    const double q = r / h_;
+    const double q = r * inv_h_;
     if (q >= 2.0) return 0.0;
     if (type_ == KernelType::WendlandC2) {
       const double a = 1.0 - 0.5 * q;
@@ -29,16 +30,16 @@ class Kernel {
   }
   // (1/r) dW/dr, finite at r = 0, so that ∇_i W_ij = gradient_factor(r_ij) * (x_i - x_j).
   double gradient_factor(double r) const {
-    const double q = r / h_;
+    const double q = r * inv_h_;
     if (q >= 2.0) return 0.0;
     if (type_ == KernelType::WendlandC2) {
       // dW/dq = -5 q (1 - q/2)^3 σ  →  (1/r) dW/dr = -5 (1 - q/2)^3 σ / h²
       const double a = 1.0 - 0.5 * q;
-      return -5.0 * a * a * a * sigma_ / (h_ * h_);
+      return a * a * a * gradient_scale_;
     }
-    if (q < 1.0) return sigma_ * (-3.0 + 2.25 * q) / (h_ * h_);
+    if (q < 1.0) return sigma_over_h2_ * (-3.0 + 2.25 * q);
     const double b = 2.0 - q;
-    return -0.75 * sigma_ * b * b / (q * h_ * h_);
+    return -0.75 * sigma_over_h2_ * b * b / q;
   }
   Vec3 gradient(const Vec3& xij, double r) const { return xij * gradient_factor(r); }
 
@@ -47,6 +48,9 @@ class Kernel {
   double h_;
   int dimension_;
   double sigma_;  // normalisation constant
+  double inv_h_;
+  double sigma_over_h2_;   // σ/h²
+  double gradient_scale_;  // Wendland C2: −5σ/h²
 };
 
 // Σ_j W(|x_i - x_j|) over a perfect lattice of spacing dx, self included: the reference number density n0.

@@ -1,6 +1,7 @@
 #pragma once
 // One step of stabilized ISPH: predictor (viscosity, gravity) → PPE with the blended source →
 // corrector → particle shifting. Asai, Aly, Sonoda & Sakai (2012), J. Appl. Math. 2012:139583.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -68,7 +69,7 @@ class IsphSolver {
   // Force of the fluid on each Kind::Body particle in the last step (N; per metre in 2D), zero for the
   // others, indexed like the particles after that step: the reaction of the pressure and viscous pair terms
   // the fluid's momentum equation used (isph/solid_reaction.cpp). Sum it per body for the body's force.
-  const std::vector<Vec3>& body_particle_forces() const { return body_force_; }
+  const std::vector<Vec3>& body_particle_forces() const { return body_force_; }  // empty without body particles
   // Called in each step after the corrector and shifting, before the failure checks, with the fluid's new
   // positions and velocities (all particles' arrays; change fluid entries only): a constraint that keeps fluid
   // out of moving solids (fluid_coupling.hpp). Empty: none.
@@ -94,6 +95,13 @@ class IsphSolver {
   std::vector<Vec3> wall_accel_;        // log-law bed friction (config.wall_function), else empty
   std::vector<std::uint8_t> in_band_;
   std::vector<Vec3> body_force_;
+  // Kept between steps too, so that no step pays for fresh pages (at 10^6 particles the page faults of
+  // these arrays took 0.3 s a step): the correction matrices, the new positions and pressures, the shifts' velocity steps.
+  std::vector<std::array<double, 9>> L_;
+  std::vector<Vec3> x_new_;
+  std::vector<double> pressure_;
+  std::vector<std::uint8_t> bad_;
+  std::vector<Vec3> shift_du_;  // the shifts themselves go into grad_p_, spent by then
   PositionConstraint constraint_;
   PoissonSystem system_;
 };
