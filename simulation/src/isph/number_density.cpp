@@ -1,3 +1,4 @@
+#include <atomic>
 #include <cmath>
 
 #include "steps.hpp"
@@ -35,27 +36,35 @@ std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<d
   const double limit = c.config.beta * c.n0, sparse = 0.8 * c.n0;
   const double lopsided = 0.25 * c.surface_asymmetry;
   std::int64_t count = 0;
+  const bool three_d = c.config.dimension == 3;
 #pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::int64_t i = 0; i < N; ++i) {
-    const Vec3 xi = x[i];
-    double s = w0;
     if (p.kind[i] != Kind::Fluid) {
-      for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) s += c.kernel.value(norm(xi - x[c.list.index[q]]));
-      n[i] = s;
+      n[i] = w0;  // not used for other kinds
       continue;
     }
-    Vec3 g{};   // Σ_j ∇W_ij
-    Mat3 m{};   // Σ_j V ∇W_ij ⊗ (x_j − x_i)
+    const Vec3 xi = x[i];
+    double s = w0;
+    Vec3 g{};  // Σ_j ∇W_ij
+    // M = −V Σ_j F(r) x_ij ⊗ x_ij is symmetric: its upper triangle only (xx, xy, xz, yy, yz, zz).
+    double mxx = 0, mxy = 0, mxz = 0, myy = 0, myz = 0, mzz = 0;
     for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
       const Vec3 xij = xi - x[c.list.index[q]];
       const double r = norm(xij);
       s += c.kernel.value(r);
-      const Vec3 gw = c.kernel.gradient(xij, r);
-      g += gw;
-      const Vec3 gv = gw * c.volume;
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) m[3 * a + b] -= gv[a] * xij[b];
+      const double f = c.kernel.gradient_factor(r);
+      g += xij * f;
+      const Vec3 gv = xij * (f * c.volume);
+      mxx -= gv.x * xij.x;
+      mxy -= gv.x * xij.y;
+      myy -= gv.y * xij.y;
+      if (three_d) {
+        mxz -= gv.x * xij.z;
+        myz -= gv.y * xij.z;
+        mzz -= gv.z * xij.z;
+      }
     }
+    const Mat3 m{mxx, mxy, mxz, mxy, myy, myz, mxz, myz, mzz};
     n[i] = s;
     bracket[i] = m;
     if (s < limit && (s < sparse || norm(g) * c.volume > lopsided)) {
@@ -85,39 +94,68 @@ double lattice_surface_asymmetry(const Kernel& kernel, double dx) {
 
 namespace {
 
+// Marks (reached = 1) every interior fluid particle connected through interior fluid to a particle of `frontier`:
+// a level-synchronous breadth-first search, each level's particles taken in parallel. The set reached does not
+// depend on which thread gets there first, only the order of the next level does.
+void reach_from(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& surface,
+                std::vector<std::uint32_t> frontier, std::vector<std::uint8_t>& reached) {
+  std::vector<std::uint32_t> next;
+  while (!frontier.empty()) {
+    next.clear();
+    const auto F = static_cast<std::int64_t>(frontier.size());
+#pragma omp parallel
+    {
+      std::vector<std::uint32_t> mine;
+#pragma omp for schedule(dynamic, 256) nowait
+      for (std::int64_t k = 0; k < F; ++k) {
+        const std::uint32_t i = frontier[k];
+        for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+          const auto j = c.list.index[q];
+          if (p.kind[j] != Kind::Fluid || (surface[j] & 1)) continue;
+          std::atomic_ref<std::uint8_t> r(reached[j]);
+          if (r.load(std::memory_order_relaxed) == 0 && r.exchange(1, std::memory_order_relaxed) == 0) mine.push_back(j);
+        }
+      }
+#pragma omp critical
+      next.insert(next.end(), mine.begin(), mine.end());
+    }
+    frontier.swap(next);
+  }
+}
+
+// Each connected group of the interior fluid particles not `reached` (so none touches the free surface) gets its
+// sparsest particle as p = 0 (the first such in the search from the group's lowest index).
 std::int64_t anchor_sealed_groups(const Particles& p, const std::vector<double>& n, const StepContext& c,
-                                  std::vector<std::uint8_t>& surface) {
+                                  const std::vector<std::uint8_t>& reached, std::vector<std::uint8_t>& surface) {
   const std::size_t N = p.size();
-  std::vector<std::int32_t> group(N, -1);
+  std::vector<std::uint8_t> visited;
   std::vector<std::size_t> stack;
   std::int64_t anchored = 0;
-  std::int32_t groups = 0;
   for (std::size_t seed = 0; seed < N; ++seed) {
-    if (p.kind[seed] != Kind::Fluid || (surface[seed] & 1) || group[seed] >= 0) continue;
-    bool touches_surface = false;
+    if (p.kind[seed] != Kind::Fluid || (surface[seed] & 1) || reached[seed]) continue;
+    if (visited.empty()) visited.assign(N, 0);
+    if (visited[seed]) continue;
     std::size_t sparsest = seed;
     stack.assign(1, seed);
-    group[seed] = groups;
+    visited[seed] = 1;
     while (!stack.empty()) {
       const std::size_t i = stack.back();
       stack.pop_back();
       if (n[i] < n[sparsest]) sparsest = i;
       for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
         const auto j = c.list.index[q];
-        if (p.kind[j] != Kind::Fluid) continue;
-        if (surface[j] & 1) {
-          touches_surface = true;
-        } else if (group[j] < 0) {
-          group[j] = groups;
-          stack.push_back(j);
-        }
+        if (p.kind[j] != Kind::Fluid || (surface[j] & 1) || visited[j]) continue;
+        visited[j] = 1;
+        stack.push_back(j);
       }
     }
-    if (!touches_surface) {
-      surface[sparsest] = 1;
-      ++anchored;
+    surface[sparsest] = 1;
+    ++anchored;
+    // Its neighbours are now next to the surface.
+    for (std::int64_t q = c.list.begin(sparsest); q < c.list.end(sparsest); ++q) {
+      const auto j = c.list.index[q];
+      if (p.kind[j] == Kind::Fluid && !(surface[j] & 1)) surface[j] = 2;
     }
-    ++groups;
   }
   return anchored;
 }
@@ -127,12 +165,6 @@ std::int64_t anchor_sealed_groups(const Particles& p, const std::vector<double>&
 std::int64_t complete_free_surface(const Particles& p, const std::vector<double>& n, const StepContext& c,
                                    std::vector<std::uint8_t>& surface) {
   const auto N = static_cast<std::int64_t>(p.size());
-  std::int64_t count = 0;
-  // Every connected group of interior fluid particles must touch the free surface, or its pressure is fixed
-  // only up to a constant (a pure Neumann problem: the PPE is singular). A group that does not — fluid sealed
-  // in by walls, or a clump that the criteria above left without surface — gets its sparsest particle as p = 0.
-  count += anchor_sealed_groups(p, n, c, surface);
-
   // Fluid particles within the support of a free-surface fluid particle: "near the surface".
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < N; ++i) {
@@ -145,7 +177,20 @@ std::int64_t complete_free_surface(const Particles& p, const std::vector<double>
       }
     }
   }
-  return count;
+  // Every connected group of interior fluid particles must touch the free surface, or its pressure is fixed
+  // only up to a constant (a pure Neumann problem: the PPE is singular). A group that does not — fluid sealed
+  // in by walls, or a clump that the criteria above left without surface — gets its sparsest particle as p = 0.
+  // The groups that do are found by a parallel search from the particles next to the surface (a serial search
+  // over every group took 0.2 s a step at 10⁶ particles).
+  std::vector<std::uint8_t> reached(p.size(), 0);
+  std::vector<std::uint32_t> frontier;
+  for (std::int64_t i = 0; i < N; ++i)
+    if (surface[i] == 2) {
+      reached[i] = 1;
+      frontier.push_back(static_cast<std::uint32_t>(i));
+    }
+  reach_from(p, c, surface, std::move(frontier), reached);
+  return anchor_sealed_groups(p, n, c, reached, surface);
 }
 
 }  // namespace inundate::sim::isph

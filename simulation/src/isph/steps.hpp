@@ -40,12 +40,13 @@ void lattice_operator_scales(const Kernel& kernel, double dx, double eta2, doubl
 using Mat3 = std::array<double, 9>;
 
 // One pass over every particle's neighbours at the step's positions (three passes before, one per quantity):
-//  - n_i = Σ_j W_ij, self included, over every kind;
+//  - for fluid particles n_i = Σ_j W_ij, self included, over neighbours of every kind (other kinds get W(0):
+//    no equation uses their number density);
 //  - the free surface (bit 1 of `surface`): a fluid particle with n_i < β n0 whose neighbourhood is also
 //    lopsided, |Σ_j V ∇W_ij| > 0.25 of a flat surface's value — so that fluid which merely expanded a little in
 //    the bulk does not switch to p = 0 — or with n_i < 0.8 n0 whatever its neighbourhood (spray, thin films);
 //  - for fluid particles the bracket of Bonet & Lok's (1999) correction, M_i = Σ_j V ∇W_ij ⊗ (x_j − x_i), in
-//    `bracket` (gradient_correction inverts it in place).
+//    `bracket` (symmetric, summed as such; gradient_correction inverts it in place).
 // Returns the count of fluid particles flagged free surface.
 std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<double>& n,
                          std::vector<std::uint8_t>& surface, std::vector<Mat3>& bracket);
