@@ -1,10 +1,40 @@
 #include "inundate/simulation/gauges.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 namespace inundate::sim {
+namespace {
+
+// Σ over the particles closer than `support` to `at` of term(i, W(r)) (four components), summed over fixed blocks of
+// particles in parallel and then the blocks in order: the same bits on any number of threads.
+template <class Term>
+std::array<double, 4> kernel_sums_near(const Particles& p, const Vec3& at, double support, const Kernel& kernel,
+                                       Term term) {
+  constexpr std::int64_t kBlock = 4096;
+  const auto N = static_cast<std::int64_t>(p.size());
+  const std::int64_t blocks = (N + kBlock - 1) / kBlock;
+  std::vector<std::array<double, 4>> partial(static_cast<std::size_t>(blocks), std::array<double, 4>{});
+#pragma omp parallel for schedule(static)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    std::array<double, 4> sum{};
+    for (std::int64_t i = b * kBlock; i < std::min(N, (b + 1) * kBlock); ++i) {
+      const double r = norm(p.position[i] - at);
+      if (r >= support) continue;
+      const std::array<double, 4> t = term(static_cast<std::size_t>(i), kernel.value(r));
+      for (int k = 0; k < 4; ++k) sum[k] += t[k];
+    }
+    partial[b] = sum;
+  }
+  std::array<double, 4> total{};
+  for (const auto& s : partial)
+    for (int k = 0; k < 4; ++k) total[k] += s[k];
+  return total;
+}
+
+}  // namespace
 
 GaugeSampler::GaugeSampler(std::vector<GaugeDefinition> gauges, const Kernel& kernel, double dx)
     : gauges_(std::move(gauges)), kernel_(kernel), dx_(dx) {}
@@ -83,36 +113,25 @@ std::vector<double> GaugeSampler::sample(const Particles& p, const NeighbourList
         break;
       }
       case GaugeKind::Velocity: {
-        double sw = 0.0, su = 0.0, sv = 0.0, sz = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : sw, su, sv, sz)
-        for (std::int64_t i = 0; i < N; ++i) {
-          if (p.kind[i] != Kind::Fluid) continue;
-          const double r = norm(p.position[i] - def.position);
-          if (r >= support) continue;
-          const double w = kernel_.value(r);
-          sw += w;
-          su += w * p.velocity[i].x;
-          sv += w * p.velocity[i].y;
-          sz += w * p.velocity[i].z;
-        }
-        out.back() = sw > 0.0 ? su / sw : nan;
-        out.push_back(sw > 0.0 ? sv / sw : nan);
-        if (p.dimension == 3) out.push_back(sw > 0.0 ? sz / sw : nan);
+        // Σ w, Σ w u: sums over fixed blocks of particles, then the blocks in order (bitwise the same on any
+        // number of threads, as the state is).
+        const std::array<double, 4> sum = kernel_sums_near(p, def.position, support, kernel_, [&](std::size_t i, double w) {
+          return p.kind[i] == Kind::Fluid ? std::array<double, 4>{w, w * p.velocity[i].x, w * p.velocity[i].y, w * p.velocity[i].z}
+                                          : std::array<double, 4>{};
+        });
+        const double sw = sum[0];
+        out.back() = sw > 0.0 ? sum[1] / sw : nan;
+        out.push_back(sw > 0.0 ? sum[2] / sw : nan);
+        if (p.dimension == 3) out.push_back(sw > 0.0 ? sum[3] / sw : nan);
         break;
       }
       case GaugeKind::Pressure: {
-        double sw = 0.0, spw = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : sw, spw)
-        for (std::int64_t i = 0; i < N; ++i) {
+        const std::array<double, 4> sum = kernel_sums_near(p, def.position, support, kernel_, [&](std::size_t i, double w) {
           const Kind k = p.kind[i];
-          if (k != Kind::Fluid && k != Kind::Wall) continue;
-          const double r = norm(p.position[i] - def.position);
-          if (r >= support) continue;
-          const double w = kernel_.value(r);
-          sw += w;
-          spw += w * p.pressure[i];
-        }
-        if (sw > 0.0) out.back() = spw / sw;
+          return k == Kind::Fluid || k == Kind::Wall ? std::array<double, 4>{w, w * p.pressure[i], 0, 0}
+                                                     : std::array<double, 4>{};
+        });
+        if (sum[0] > 0.0) out.back() = sum[1] / sum[0];
         break;
       }
     }

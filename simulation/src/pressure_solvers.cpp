@@ -20,16 +20,6 @@
 namespace inundate::sim {
 namespace {
 
-void multiply(const PoissonSystem& s, const std::vector<double>& in, std::vector<double>& out) {
-  const std::int64_t n = s.rows();
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    double a = s.diagonal[i] * in[i];
-    for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e)
-      a += static_cast<double>(s.value[e]) * in[s.column[e]];
-    out[i] = a;
-  }
-}
 // Σ a_i b_i summed per fixed block, then blocks in order: reproducible for any thread count.
 double dot(const std::vector<double>& a, const std::vector<double>& b) {
   constexpr std::int64_t kBlock = 4096;
@@ -213,22 +203,32 @@ class ConjugateGradient final : public PressureSolver {
   // Aggregates, members grouped by aggregate (member_start/member), and the factorised coarse matrix.
   bool setup_coarse(const PoissonSystem& s) {
     const std::int64_t n = s.rows();
+    // Greedy aggregation over the matrix graph, from the upper triangle alone: a row is a root when it and all its
+    // neighbours are free. Its later neighbours (its stored entries) join it; its earlier ones were not roots
+    // themselves and join a neighbouring aggregate in the second pass. `taken_before[j]`: an earlier neighbour of
+    // j is in an aggregate (so j is no root); `joined[j]`: the first aggregate one of them is in.
     aggregate_.assign(static_cast<std::size_t>(n), -1);
+    std::vector<std::int32_t> joined(static_cast<std::size_t>(n), -1);
+    auto assign = [&](std::int64_t i, std::int32_t a) {
+      aggregate_[i] = a;
+      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e)
+        if (joined[s.column[e]] < 0) joined[s.column[e]] = a;
+    };
     std::int32_t nc = 0;
     for (std::int64_t i = 0; i < n; ++i) {
-      if (aggregate_[i] >= 0) continue;
+      if (aggregate_[i] >= 0 || joined[i] >= 0) continue;
       bool free = true;
       for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1] && free; ++e) free = aggregate_[s.column[e]] < 0;
       if (!free) continue;
-      aggregate_[i] = nc;
-      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e) aggregate_[s.column[e]] = nc;
+      assign(i, nc);
+      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e) assign(s.column[e], nc);
       ++nc;
     }
     for (std::int64_t i = 0; i < n; ++i) {
       if (aggregate_[i] >= 0) continue;
       for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1] && aggregate_[i] < 0; ++e)
         aggregate_[i] = aggregate_[s.column[e]];
-      if (aggregate_[i] < 0) aggregate_[i] = nc++;
+      if (aggregate_[i] < 0) aggregate_[i] = joined[i] >= 0 ? joined[i] : nc++;
     }
     member_start_.assign(static_cast<std::size_t>(nc) + 1, 0);
     for (std::int64_t i = 0; i < n; ++i) ++member_start_[aggregate_[i] + 1];
@@ -236,7 +236,8 @@ class ConjugateGradient final : public PressureSolver {
     member_.resize(static_cast<std::size_t>(n));
     std::vector<std::int64_t> fill(member_start_.begin(), member_start_.end() - 1);
     for (std::int64_t i = 0; i < n; ++i) member_[fill[aggregate_[i]]++] = i;
-    // A_c = Pᵀ A P, one coarse row (= column: symmetric) at a time through a dense accumulator.
+    // A_c = Pᵀ A P = S + Sᵀ, with S(b, a) = Σ of the stored entries (i, j) with i in aggregate a and j in b, plus half
+    // the diagonals of a's members at (a, a): one coarse column at a time through a dense accumulator.
     std::vector<double> acc(static_cast<std::size_t>(nc), 0.0);
     std::vector<std::int32_t> touched;
     std::vector<int> outer(static_cast<std::size_t>(nc) + 1, 0);
@@ -251,7 +252,7 @@ class ConjugateGradient final : public PressureSolver {
       };
       for (std::int64_t k = member_start_[a]; k < member_start_[a + 1]; ++k) {
         const std::int64_t i = member_[k];
-        add(a, s.diagonal[i]);
+        add(a, 0.5 * s.diagonal[i]);
         for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e)
           add(aggregate_[s.column[e]], static_cast<double>(s.value[e]));
       }
@@ -263,8 +264,9 @@ class ConjugateGradient final : public PressureSolver {
       }
       outer[a + 1] = static_cast<int>(inner.size());
     }
-    const Eigen::Map<const Eigen::SparseMatrix<double>> Ac(nc, nc, static_cast<Eigen::Index>(inner.size()),
-                                                           outer.data(), inner.data(), values.data());
+    const Eigen::Map<const Eigen::SparseMatrix<double>> S(nc, nc, static_cast<Eigen::Index>(inner.size()),
+                                                          outer.data(), inner.data(), values.data());
+    const Eigen::SparseMatrix<double> Ac = S + Eigen::SparseMatrix<double>(S.transpose());
     coarse_.compute(Ac);
     coarse_rhs_.resize(nc);
     return coarse_.info() == Eigen::Success;
@@ -306,28 +308,18 @@ class IlutBiCGStab final : public PressureSolver {
       out.converged = true;
       return out;
     }
-    // Full rows in double, the diagonal merged into its sorted place.
-    SpMat A(n, n);
-    A.resizeNonZeros(static_cast<Eigen::Index>(s.nonzeros()));
-    std::int32_t* outer = A.outerIndexPtr();
-    std::int32_t* inner = A.innerIndexPtr();
-    double* values = A.valuePtr();
-    std::int32_t k = 0;
+    // Full rows in double from the upper triangle and its mirror, the diagonal among them.
+    std::vector<Eigen::Triplet<double, std::int32_t>> entries;
+    entries.reserve(static_cast<std::size_t>(s.nonzeros()));
     for (Eigen::Index i = 0; i < n; ++i) {
-      outer[i] = k;
-      bool placed = false;
-      for (std::int32_t e = s.row_start[i]; e <= s.row_start[i + 1]; ++e) {
-        if (!placed && (e == s.row_start[i + 1] || s.column[e] > i)) {
-          inner[k] = static_cast<std::int32_t>(i);
-          values[k++] = s.diagonal[i];
-          placed = true;
-        }
-        if (e == s.row_start[i + 1]) break;
-        inner[k] = s.column[e];
-        values[k++] = s.value[e];
+      entries.emplace_back(static_cast<std::int32_t>(i), static_cast<std::int32_t>(i), s.diagonal[i]);
+      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e) {
+        entries.emplace_back(static_cast<std::int32_t>(i), s.column[e], static_cast<double>(s.value[e]));
+        entries.emplace_back(s.column[e], static_cast<std::int32_t>(i), static_cast<double>(s.value[e]));
       }
     }
-    outer[n] = k;
+    SpMat A(n, n);
+    A.setFromTriplets(entries.begin(), entries.end());
     Eigen::Map<const Eigen::VectorXd> b(s.rhs.data(), n);
     Eigen::Map<Eigen::VectorXd> xv(x.data(), n);
     const double bnorm = b.norm();
@@ -351,6 +343,56 @@ class IlutBiCGStab final : public PressureSolver {
 };
 
 }  // namespace
+
+void multiply(const PoissonSystem& s, const std::vector<double>& in, std::vector<double>& out) {
+  // Fixed blocks of rows, whatever the thread count, so that every sum is taken in the same order: bitwise the
+  // same result on any number of threads. Block b adds A_ij in_j to its rows i and A_ji in_i to rows j of its own;
+  // what it gives to later rows goes to spill[b], from the row after the block to its largest column, and each
+  // block then adds the spills of the blocks before it, in block order.
+  constexpr std::int64_t kBlock = 32768;
+  const std::int64_t n = s.rows();
+  out.resize(static_cast<std::size_t>(n));
+  const std::int64_t blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::vector<double>> spill(static_cast<std::size_t>(blocks));
+#pragma omp parallel
+  {
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t b = 0; b < blocks; ++b) {
+      const std::int64_t begin = b * kBlock, end = std::min(n, begin + kBlock);
+      std::int64_t reach = end;  // one past the largest column of the block
+      for (std::int64_t i = begin; i < end; ++i)
+        if (s.row_start[i + 1] > s.row_start[i]) reach = std::max<std::int64_t>(reach, s.column[s.row_start[i + 1] - 1] + 1);
+      std::vector<double>& mine = spill[static_cast<std::size_t>(b)];
+      mine.assign(static_cast<std::size_t>(reach - end), 0.0);
+      for (std::int64_t i = begin; i < end; ++i) out[i] = 0.0;
+      for (std::int64_t i = begin; i < end; ++i) {
+        const double xi = in[i];
+        double a = s.diagonal[i] * xi;
+        for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e) {
+          const std::int32_t j = s.column[e];
+          const double v = static_cast<double>(s.value[e]);
+          a += v * in[j];
+          if (j < end)
+            out[j] += v * xi;
+          else
+            mine[j - end] += v * xi;
+        }
+        out[i] += a;
+      }
+    }
+    // (the implicit barrier of the loop above: every spill is complete)
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t b = 1; b < blocks; ++b) {
+      const std::int64_t begin = b * kBlock, end = std::min(n, begin + kBlock);
+      for (std::int64_t u = 0; u < b; ++u) {
+        const std::int64_t from = std::min(n, (u + 1) * kBlock);
+        const std::vector<double>& theirs = spill[static_cast<std::size_t>(u)];
+        const std::int64_t hi = std::min<std::int64_t>(end, from + static_cast<std::int64_t>(theirs.size()));
+        for (std::int64_t j = begin; j < hi; ++j) out[j] += theirs[j - from];
+      }
+    }
+  }
+}
 
 std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverType type) {
   switch (type) {

@@ -126,13 +126,12 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
   if (!solved.converged || !std::isfinite(solved.relative_residual)) {
     // Offending particles: the rows with the largest residual.
     std::vector<double> score(p.size(), 0.0);
+    std::vector<double> ax;
+    multiply(system_, solution_, ax);
     for (std::int64_t i = 0; i < N; ++i) {
       const std::int32_t r = unknown_[i];
       if (r < 0) continue;
-      double ax = system_.diagonal[r] * solution_[r];
-      for (std::int32_t e = system_.row_start[r]; e < system_.row_start[r + 1]; ++e)
-        ax += static_cast<double>(system_.value[e]) * solution_[system_.column[e]];
-      const double res = std::abs(system_.rhs[r] - ax);
+      const double res = std::abs(system_.rhs[r] - ax[r]);
       score[i] = std::isfinite(res) ? res : 1e300;
     }
     std::ostringstream m;

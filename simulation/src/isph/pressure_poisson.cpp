@@ -32,14 +32,15 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
   for (std::int64_t i = 0; i < N; ++i)
     if (unknown[i] >= 0) row_particle[unknown[i]] = i;
 
-  // Each row's off-diagonal length exactly (its unknown fluid neighbours), so that the rows are written in their
-  // final place: an upper bound (all neighbours) followed by compaction kept about 1.6 times the entries' memory.
+  // Each row's stored length exactly (its unknown fluid neighbours with a later row: the system keeps the upper
+  // triangle), so that the rows are written in their final place: an upper bound (all neighbours) followed by
+  // compaction kept about 1.6 times the entries' memory.
   std::vector<std::int64_t> start(static_cast<std::size_t>(rows) + 1, 0);
 #pragma omp parallel for schedule(static)
   for (std::int64_t r = 0; r < rows; ++r) {
     const auto i = row_particle[r];
     std::int64_t k = 0;
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) k += unknown[c.list.index[q]] >= 0;
+    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) k += unknown[c.list.index[q]] > r;
     start[r + 1] = k;
   }
   for (std::int64_t r = 0; r < rows; ++r) start[r + 1] += start[r];
@@ -75,7 +76,7 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
         // A_ij (p_i − p_j) with p_j = p_i + ρ0 c_ij: a known term.
         known -= a * solid_pressure_offset(p, static_cast<std::size_t>(i), j, u_star[i], dt, c.config);
         diagonal_sum -= a;
-      } else if (unknown[j] >= 0) {
+      } else if (unknown[j] > r) {  // the upper triangle; A_ji of an earlier row is the same float
         column[out] = unknown[j];
         value[out] = static_cast<float>(a);  // row scaled by −1: positive diagonal
         ++out;

@@ -22,7 +22,7 @@ PoissonSystem grid_laplacian(int m) {
       const int di[4] = {-1, 1, 0, 0}, dj[4] = {0, 0, -1, 1};
       for (int k : {2, 0, 1, 3}) {  // columns in increasing order: (i, j−1), (i−1, j), (i+1, j), (i, j+1)
         const int a = i + di[k], b = j + dj[k];
-        if (a < 0 || b < 0 || a >= m || b >= m) continue;
+        if (a < 0 || b < 0 || a >= m || b >= m || id(a, b) < id(i, j)) continue;  // the upper triangle
         s.column.push_back(id(a, b));
         s.value.push_back(-1.0f);
       }

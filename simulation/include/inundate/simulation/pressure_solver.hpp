@@ -8,21 +8,27 @@
 
 namespace inundate::sim {
 
-// A square sparse system A x = b: the diagonal in double, the off-diagonal entries in compressed rows (column
-// indices sorted within a row, the diagonal not among them) in single precision, 8 bytes per entry with its
-// column instead of 12 (memory per particle; most of the PPE's memory is these entries). The assembly makes the
-// diagonal from the rounded off-diagonals, so that the rows still sum exactly as the Laplacian's do: the system
-// is the Laplacian of weights rounded by 6e-8, not a perturbation of its near-null hydrostatic mode.
+// A symmetric sparse system A x = b: the diagonal in double, and the off-diagonal entries of the strictly upper
+// triangle (column > row) in compressed rows, column indices sorted within a row, in single precision: 8 bytes per
+// stored entry with its column, and each pair stored once (the PPE is symmetric: A_ij = A_ji bitwise), so that the
+// entries take a quarter of the memory that full rows in double did and a product reads half as many. The assembly
+// makes the diagonal from the rounded off-diagonals, so that the rows still sum exactly as the Laplacian's do: the
+// system is the Laplacian of weights rounded by 6e-8, not a perturbation of its near-null hydrostatic mode.
 struct PoissonSystem {
   std::vector<std::int32_t> row_start;  // size rows+1
-  std::vector<std::int32_t> column;
+  std::vector<std::int32_t> column;     // > the row
   std::vector<float> value;
   std::vector<double> diagonal;
   std::vector<double> rhs;
   std::int64_t rows() const { return static_cast<std::int64_t>(rhs.size()); }
-  // Stored entries, the diagonal included.
-  std::int64_t nonzeros() const { return static_cast<std::int64_t>(column.size()) + rows(); }
+  // Entries of the full matrix, the diagonal included.
+  std::int64_t nonzeros() const { return 2 * static_cast<std::int64_t>(column.size()) + rows(); }
 };
+
+// out = A in for the symmetric system: blocks of rows in parallel, each adding both A_ij in_j to row i and A_ji in_i
+// to row j; what falls into later blocks' rows is kept apart and added after, in block order. The blocks do not
+// depend on the thread count, so neither does the result, to the bit.
+void multiply(const PoissonSystem& s, const std::vector<double>& in, std::vector<double>& out);
 
 struct SolveResult {
   int iterations = 0;
