@@ -7,7 +7,7 @@ void pressure_gradient(const Particles& p, const std::vector<double>& pressure, 
                        const std::vector<Vec3>& u_star, double dt, const StepContext& c, std::vector<Vec3>& grad) {
   const auto N = static_cast<std::int64_t>(p.size());
   grad.assign(p.size(), Vec3{});
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
     Vec3 s{};

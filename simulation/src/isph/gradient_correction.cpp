@@ -51,7 +51,7 @@ void gradient_correction(const Particles& p, const StepContext& c, const std::ve
                          std::vector<Mat3>& L) {
   const auto N = static_cast<std::int64_t>(p.size());
   const int d = c.config.dimension;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (!(p.kind[i] == Kind::Fluid && (select.empty() || (select[i] & 1))))
       L[i] = {1, 0, 0, 0, 1, 0, 0, 0, 1};

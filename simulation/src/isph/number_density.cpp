@@ -37,7 +37,7 @@ std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<d
   const double lopsided = 0.25 * c.surface_asymmetry;
   std::int64_t count = 0;
   const bool three_d = c.config.dimension == 3;
-#pragma omp parallel for schedule(static) reduction(+ : count)
+#pragma omp parallel for schedule(dynamic, 1024) reduction(+ : count)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) {
       n[i] = w0;  // not used for other kinds
@@ -166,7 +166,7 @@ std::int64_t complete_free_surface(const Particles& p, const std::vector<double>
                                    std::vector<std::uint8_t>& surface) {
   const auto N = static_cast<std::int64_t>(p.size());
   // Fluid particles within the support of a free-surface fluid particle: "near the surface".
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid || surface[i] & 1) continue;
     for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {

@@ -8,7 +8,7 @@ void smagorinsky_viscosity(const Particles& p, const StepContext& c, std::vector
   const auto N = static_cast<std::int64_t>(p.size());
   nu_t.assign(p.size(), 0.0);
   const double l = c.config.smagorinsky_cs * c.config.dx;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
     double g[3][3] = {};  // ∂u_a/∂x_b = Σ_j V (u_j − u_i)_a (∇W)_b
@@ -39,7 +39,7 @@ void predict_velocity(const Particles& p, const StepContext& c, double dt, const
   const bool eddy = !nu_t.empty();
   const bool friction = !wall_accel.empty();
   const Vec3 g = c.config.gravity;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) {
       u_star[i] = p.velocity[i];
@@ -64,7 +64,7 @@ void velocity_divergence(const Particles& p, const std::vector<Vec3>& u_star, co
                          std::vector<double>& div) {
   const auto N = static_cast<std::int64_t>(p.size());
   div.assign(p.size(), 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
     double s = 0.0;

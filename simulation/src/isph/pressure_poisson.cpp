@@ -114,7 +114,7 @@ void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unkno
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < N; ++i)
     pressure[i] = unknown[i] >= 0 ? solution[unknown[i]] : p.kind[i] == Kind::Open ? p.pressure[i] : 0.0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t s = 0; s < N; ++s) {
     if (p.is_water(static_cast<std::size_t>(s))) continue;
     double wsum = 0.0, psum = 0.0;

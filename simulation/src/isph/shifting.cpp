@@ -27,7 +27,7 @@ void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>
   du.resize(p.size());
   // One pass over each particle's neighbours (cache-warm for the second loop): the shift from ∇C_i, then the
   // Taylor step of its velocity, both at the unshifted positions; applied to every particle afterwards.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     shift[i] = Vec3{};
     du[i] = Vec3{};

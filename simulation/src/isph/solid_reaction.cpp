@@ -17,7 +17,7 @@ void solid_reaction_forces(const Particles& p, const std::vector<double>& pressu
   const double rho0 = c.config.density;
   const double nu = c.config.viscosity;
   const bool eddy = !nu_t.empty();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t s = 0; s < N; ++s) {
     if (p.kind[s] != Kind::Body) continue;
     Vec3 f{};

@@ -42,7 +42,7 @@ void wall_shear(const Particles& p, const StepContext& c, double dt, std::vector
   const double dx = c.config.dx;
   const double nu = c.config.viscosity;
   const double ks = c.config.wall_roughness;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
     // The nearest wall particle gives the wall: its tangent plane lies Δx/2 beyond its centre.
