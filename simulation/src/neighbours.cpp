@@ -97,12 +97,21 @@ void neighbours_of_range(const std::vector<Vec3>& x, const std::vector<Vec3>& xs
     std::uint32_t* w = out.data() + before;
     std::size_t kept = 0;
     const auto self = static_cast<std::uint32_t>(i);
-    for (int r = 0; r < ranges; ++r)
-      for (std::uint32_t q = range_start[r]; q < range_end[r]; ++q) {
-        const std::uint32_t jdx = g.sorted[q];
-        w[kept] = jdx;
-        kept += static_cast<std::size_t>((norm2(xs[q] - xi) < r2) & (jdx != self));
-      }
+    if (owners && (*owners)[i] == 2) {  // only the neighbours that own a full row
+      for (int r = 0; r < ranges; ++r)
+        for (std::uint32_t q = range_start[r]; q < range_end[r]; ++q) {
+          const std::uint32_t jdx = g.sorted[q];
+          w[kept] = jdx;
+          kept += static_cast<std::size_t>((norm2(xs[q] - xi) < r2) & ((*owners)[jdx] == 1));
+        }
+    } else {
+      for (int r = 0; r < ranges; ++r)
+        for (std::uint32_t q = range_start[r]; q < range_end[r]; ++q) {
+          const std::uint32_t jdx = g.sorted[q];
+          w[kept] = jdx;
+          kept += static_cast<std::size_t>((norm2(xs[q] - xi) < r2) & (jdx != self));
+        }
+    }
     out.resize(before + kept);
     counts[i + 1] = static_cast<std::int64_t>(kept);
   }

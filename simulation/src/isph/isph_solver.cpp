@@ -63,8 +63,11 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
   {
     // Dummy particles need no row: no operator sums over a dummy's neighbours (their pressure is their wall
     // particle's, scatter_pressure). In a city most particles are dummies deep in the ground and buildings.
+    // Wall and body particles need only their water neighbours (scatter_pressure, solid_reaction_forces), and in a
+    // city most rows are walls: their solid neighbours would be most of the list.
     owners_.resize(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) owners_[i] = p.kind[i] != Kind::Dummy;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      owners_[i] = p.kind[i] == Kind::Dummy ? 0 : p.is_water(i) ? 1 : 2;
     const CellGrid g = build_cell_grid(p.position, 0.5 * support, dim);
     build_neighbour_list(p.position, g, support, dim, list_, &owners_);
   }

@@ -35,9 +35,9 @@ struct CellGrid {
 // Counting sort of particles into cells of size `cell`.
 CellGrid build_cell_grid(const std::vector<Vec3>& x, double cell, int dimension);
 
-// All pairs closer than `radius` (strictly); the grid's cells may be smaller than the radius. With `owners`,
-// only particles with owners[i] != 0 get their row (the others an empty one; they still appear in the rows of
-// their neighbours).
+// All pairs closer than `radius` (strictly); the grid's cells may be smaller than the radius. With `owners`:
+// owners[i] == 0 gives particle i an empty row (it still appears in the rows of its neighbours), 1 a full row, 2 a
+// row of only the neighbours j with owners[j] == 1.
 void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& grid, double radius, int dimension,
                           NeighbourList& out, const std::vector<std::uint8_t>* owners = nullptr);
 

@@ -82,7 +82,7 @@ class IsphSolver {
   double n0_;
   std::unique_ptr<PressureSolver> pressure_solver_;
   NeighbourList list_;
-  std::vector<std::uint8_t> owners_;  // particles with a row in list_ (all but dummies)
+  std::vector<std::uint8_t> owners_;  // rows of list_: 0 none (dummies), 1 full (water), 2 water neighbours only
   // work arrays, reused between steps
   std::vector<double> number_density_;
   std::vector<std::uint8_t> surface_;
