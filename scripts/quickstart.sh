@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets up what is missing, builds, and runs the bundled real-city scenario end to end: 13 PLATEAU buildings
-# at Kannonzaki, Yokosuka, a 6 m bore from the sea, 12 s (about 3.5 minutes on 2 cores after a 4-minute build).
+# at Kannonzaki, Yokosuka, a 6 m bore from the sea, 12 s (about 2 minutes on 2 cores after a 4-minute build).
 # Outputs: out/yokosuka/ (depth_max.tif/.png and the other maps, exposure.csv/.geojson, surface meshes,
 # run.h5 + run.xdmf for ParaView, gauges.csv, summary.json, checkpoint.h5).
 set -euo pipefail

@@ -11,7 +11,7 @@ namespace {
 // Σ over the particles closer than `support` to `at` of term(i, W(r)) (four components), summed over fixed blocks of
 // particles in parallel and then the blocks in order: the same bits on any number of threads.
 template <class Term>
-std::array<double, 4> kernel_sums_near(const Particles& p, const Vec3& at, double support, const Kernel& kernel,
+std::array<double, 4> weighted_sums_near(const Particles& p, const Vec3& at, double support, const Kernel& kernel,
                                        Term term) {
   constexpr std::int64_t kBlock = 4096;
   const auto N = static_cast<std::int64_t>(p.size());
@@ -115,7 +115,7 @@ std::vector<double> GaugeSampler::sample(const Particles& p, const NeighbourList
       case GaugeKind::Velocity: {
         // Σ w, Σ w u: sums over fixed blocks of particles, then the blocks in order (bitwise the same on any
         // number of threads, as the state is).
-        const std::array<double, 4> sum = kernel_sums_near(p, def.position, support, kernel_, [&](std::size_t i, double w) {
+        const std::array<double, 4> sum = weighted_sums_near(p, def.position, support, kernel_, [&](std::size_t i, double w) {
           return p.kind[i] == Kind::Fluid ? std::array<double, 4>{w, w * p.velocity[i].x, w * p.velocity[i].y, w * p.velocity[i].z}
                                           : std::array<double, 4>{};
         });
@@ -126,7 +126,7 @@ std::vector<double> GaugeSampler::sample(const Particles& p, const NeighbourList
         break;
       }
       case GaugeKind::Pressure: {
-        const std::array<double, 4> sum = kernel_sums_near(p, def.position, support, kernel_, [&](std::size_t i, double w) {
+        const std::array<double, 4> sum = weighted_sums_near(p, def.position, support, kernel_, [&](std::size_t i, double w) {
           const Kind k = p.kind[i];
           return k == Kind::Fluid || k == Kind::Wall ? std::array<double, 4>{w, w * p.pressure[i], 0, 0}
                                                      : std::array<double, 4>{};

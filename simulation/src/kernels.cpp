@@ -20,7 +20,7 @@ Kernel::Kernel(KernelType type, double h, int dimension) : type_(type), h_(h), d
   }
   inv_h_ = 1.0 / h;
   sigma_over_h2_ = sigma_ / (h * h);
-  gradient_scale_ = -5.0 * sigma_over_h2_;
+  wendland_gradient_ = -5.0 * sigma_over_h2_;
 }
 
 double lattice_number_density(const Kernel& kernel, double dx) {

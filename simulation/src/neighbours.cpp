@@ -121,8 +121,8 @@ void neighbours_of_range(const std::vector<Vec3>& x, const std::vector<Vec3>& xs
 
 void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double radius, int dimension,
                           NeighbourList& out, const std::vector<std::uint8_t>* owners) {
-  // Cells may be smaller than the radius: the stencil reaches ceil(radius/cell) cells each way. (Cells of
-  // half the radius visit fewer candidates, but measured no faster at 10^6 particles on 2 cores.)
+  // Cells may be smaller than the radius: the stencil reaches ceil(radius/cell) cells each way (the solver uses
+  // cells of half the radius: 125 cells and about 230 candidates per particle in 3D instead of 27 and 400).
   const int reach = static_cast<int>(std::ceil(radius / g.cell - 1e-9));
   if ((2 * reach + 1) * (dimension == 3 ? 2 * reach + 1 : 1) > 64)
     throw std::invalid_argument("neighbour list: cells smaller than a third of the radius");

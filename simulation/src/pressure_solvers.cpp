@@ -1,9 +1,10 @@
 // Shared-memory pressure solves.
 //  - bicgstab-jacobi: BiCGSTAB (van der Vorst 1992) with a Jacobi preconditioner, written over our
-//    compressed rows with OpenMP; reductions are summed over a fixed partition of the rows, so the
-//    result is bitwise reproducible for a fixed thread count.
-//  - cg-jacobi (default): conjugate gradients with Jacobi, for the symmetric fluid-only PPE.
-//  - cg-two-level: conjugate gradients with Jacobi plus a coarse correction on aggregates of the matrix graph.
+//    compressed rows with OpenMP; reductions and the product are summed over fixed blocks of rows, so the
+//    result is bitwise the same on any thread count.
+//  - cg-jacobi: conjugate gradients with Jacobi, for the symmetric fluid-only PPE.
+//  - cg-two-level (what runs use): conjugate gradients with Jacobi plus a coarse correction on aggregates of the
+//    matrix graph.
 //  - bicgstab-ilut: Eigen's BiCGSTAB with an incomplete LU (ILUT) preconditioner, on a copy of the
 //    rows in an Eigen::SparseMatrix (Eigen 3.4's solvers do not accept a Map of the rows).
 #include <omp.h>
@@ -179,8 +180,8 @@ void apply_jacobi(const std::vector<double>& inv_diag, const std::vector<double>
 // Conjugate gradients with Jacobi (cg-jacobi) or with a two-level additive preconditioner, M⁻¹ = D⁻¹ + P A_c⁻¹ Pᵀ
 // (cg-two-level): Jacobi for the rough error and an exact solve on aggregates for the smooth error that Jacobi-CG
 // spends most of its iterations on (the pressure's long waves across the water). P is constant on each aggregate
-// (unsmoothed aggregation, after Vaněk, Mandel & Brezina 1996): greedy over the matrix graph, a row and all its
-// still free neighbours, leftovers joined to a neighbouring aggregate; A_c = Pᵀ A P is symmetric positive definite
+// (unsmoothed aggregation, after Vaněk, Mandel & Brezina 1996): greedy over the matrix graph, a row and its still
+// free later neighbours, leftovers joined to a neighbouring aggregate; A_c = Pᵀ A P is symmetric positive definite
 // and factorised by sparse LDLᵀ (Eigen, AMD ordering). Aggregation, restriction and the coarse solve are serial and
 // in a fixed order: deterministic.
 class ConjugateGradient final : public PressureSolver {
@@ -205,8 +206,8 @@ class ConjugateGradient final : public PressureSolver {
     const std::int64_t n = s.rows();
     // Greedy aggregation over the matrix graph, from the upper triangle alone: a row is a root when it and all its
     // neighbours are free. Its later neighbours (its stored entries) join it; its earlier ones were not roots
-    // themselves and join a neighbouring aggregate in the second pass. `taken_before[j]`: an earlier neighbour of
-    // j is in an aggregate (so j is no root); `joined[j]`: the first aggregate one of them is in.
+    // themselves and join a neighbouring aggregate in the second pass. `joined[j]`: the first aggregate that an
+    // earlier neighbour of j went to (j, with a neighbour taken, is then no root).
     aggregate_.assign(static_cast<std::size_t>(n), -1);
     std::vector<std::int32_t> joined(static_cast<std::size_t>(n), -1);
     auto assign = [&](std::int64_t i, std::int32_t a) {

@@ -64,9 +64,8 @@ std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<d
         mzz -= gv.z * xij.z;
       }
     }
-    const Mat3 m{mxx, mxy, mxz, mxy, myy, myz, mxz, myz, mzz};
     n[i] = s;
-    bracket[i] = m;
+    bracket[i] = Mat3{mxx, mxy, mxz, mxy, myy, myz, mxz, myz, mzz};
     if (s < limit && (s < sparse || norm(g) * c.volume > lopsided)) {
       surface[i] = 1;
       ++count;
@@ -124,28 +123,26 @@ void reach_from(const Particles& p, const StepContext& c, const std::vector<std:
 }
 
 // Each connected group of the interior fluid particles not `reached` (so none touches the free surface) gets its
-// sparsest particle as p = 0 (the first such in the search from the group's lowest index).
+// sparsest particle as p = 0 (the first such in the search from the group's lowest index). The search marks the
+// groups it walks as reached.
 std::int64_t anchor_sealed_groups(const Particles& p, const std::vector<double>& n, const StepContext& c,
-                                  const std::vector<std::uint8_t>& reached, std::vector<std::uint8_t>& surface) {
+                                  std::vector<std::uint8_t>& reached, std::vector<std::uint8_t>& surface) {
   const std::size_t N = p.size();
-  std::vector<std::uint8_t> visited;
   std::vector<std::size_t> stack;
   std::int64_t anchored = 0;
   for (std::size_t seed = 0; seed < N; ++seed) {
     if (p.kind[seed] != Kind::Fluid || (surface[seed] & 1) || reached[seed]) continue;
-    if (visited.empty()) visited.assign(N, 0);
-    if (visited[seed]) continue;
     std::size_t sparsest = seed;
     stack.assign(1, seed);
-    visited[seed] = 1;
+    reached[seed] = 1;
     while (!stack.empty()) {
       const std::size_t i = stack.back();
       stack.pop_back();
       if (n[i] < n[sparsest]) sparsest = i;
       for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
         const auto j = c.list.index[q];
-        if (p.kind[j] != Kind::Fluid || (surface[j] & 1) || visited[j]) continue;
-        visited[j] = 1;
+        if (p.kind[j] != Kind::Fluid || (surface[j] & 1) || reached[j]) continue;
+        reached[j] = 1;
         stack.push_back(j);
       }
     }

@@ -35,7 +35,7 @@ class Kernel {
     if (type_ == KernelType::WendlandC2) {
       // dW/dq = -5 q (1 - q/2)^3 σ  →  (1/r) dW/dr = -5 (1 - q/2)^3 σ / h²
       const double a = 1.0 - 0.5 * q;
-      return a * a * a * gradient_scale_;
+      return a * a * a * wendland_gradient_;
     }
     if (q < 1.0) return sigma_over_h2_ * (-3.0 + 2.25 * q);
     const double b = 2.0 - q;
@@ -50,7 +50,7 @@ class Kernel {
   double sigma_;  // normalisation constant
   double inv_h_;
   double sigma_over_h2_;   // σ/h²
-  double gradient_scale_;  // Wendland C2: −5σ/h²
+  double wendland_gradient_;  // Wendland C2: −5σ/h²
 };
 
 // Σ_j W(|x_i - x_j|) over a perfect lattice of spacing dx, self included: the reference number density n0.
