@@ -12,6 +12,7 @@
 //     cfl: 0.2                      # (0, 1]
 //     alpha: 0.01                   # [0, 1]
 //     free_surface_beta: 0.97       # (0, 1)
+//     free_surface_pressure: half_spacing   # half_spacing | zero
 //     ppe_tolerance: 1.0e-6         # > 0
 //     ppe_max_iterations: 1000      # integer >= 1
 //     shifting: true                # bool

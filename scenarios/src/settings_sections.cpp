@@ -21,6 +21,10 @@ Choices<WallFriction> wall_frictions() {
   return {{"none", WallFriction::None}, {"log_law", WallFriction::LogLaw}};
 }
 
+Choices<FreeSurfacePressure> free_surface_pressures() {
+  return {{"half_spacing", FreeSurfacePressure::HalfSpacing}, {"zero", FreeSurfacePressure::Zero}};
+}
+
 Choices<GaugeType> gauge_types() {
   return {{"front", GaugeType::Front},
           {"water_level", GaugeType::WaterLevel},
@@ -377,6 +381,7 @@ const Section<SolverSettings>& solver_section() {
           number_field("cfl", &S::cfl, Range::open_closed(0, 1)),
           number_field("alpha", &S::alpha, Range::closed(0, 1)),
           number_field("free_surface_beta", &S::free_surface_beta, Range::open(0, 1)),
+          choice_field("free_surface_pressure", &S::free_surface_pressure, free_surface_pressures()),
           number_field("ppe_tolerance", &S::ppe_tolerance, Range::positive()),
           integer_field("ppe_max_iterations", &S::ppe_max_iterations, Range::at_least(1)),
           bool_field("shifting", &S::shifting),

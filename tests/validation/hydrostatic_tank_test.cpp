@@ -2,8 +2,9 @@
 // First projection: one step from rest must give the hydrostatic pressure (checks the PPE, its free-surface
 // condition and the wall mirrors together).
 // After 2 s: pressure at depth d within 3% of ρgd below the top two particle layers, max speed under
-// 0.5% of √(gH), free surface flat within Δx/2. Depth is measured from the top particle row, where the
-// solver imposes p = 0 (the physical surface lies Δx/2 above it; that error is printed too).
+// 0.5% of √(gH), free surface flat within Δx/2. Depth is measured from the surface the water fills, half a
+// spacing above the top row's centres (solver.free_surface_pressure: half_spacing, the default, prescribes
+// ρ0 g Δx/2 there); with `zero` (p = 0 at the centres) the pressures are those of the depth below the top row.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,8 +18,7 @@ using namespace inundate;
 namespace {
 
 struct TankResult {
-  double pressure_error = 0.0;          // max |p − ρgd|/(ρgd), d from the top particle row
-  double pressure_error_physical = 0.0; // same with d from the initial water level
+  double pressure_error = 0.0;          // max |p − ρgd|/(ρgd), d from the water's surface (top row + Δx/2)
   double max_speed = 0.0;               // after the last step
   double max_speed_any = 0.0;           // after any step
   double surface_spread = 0.0;          // highest minus lowest particle of the top row
@@ -69,12 +69,10 @@ TankResult run_tank(int dim, double dx, double H, double W, double duration) {
     if (p.kind[i] != sim::Kind::Fluid) continue;
     const double z = p.position[i][v];
     if (z > top - 0.5 * dx) lowest_top = std::min(lowest_top, z);
-    const double d = top - z;
-    if (d < 2.5 * dx) continue;  // below the top two layers
+    if (top - z < 2.5 * dx) continue;  // below the top two layers
     const double rho_g = 1000.0 * 9.81;
+    const double d = top + 0.5 * dx - z;
     r.pressure_error = std::max(r.pressure_error, std::abs(p.pressure[i] - rho_g * d) / (rho_g * d));
-    const double dp = H - z;
-    r.pressure_error_physical = std::max(r.pressure_error_physical, std::abs(p.pressure[i] - rho_g * dp) / (rho_g * dp));
   }
   r.surface_spread = top - lowest_top;
   return r;
@@ -84,44 +82,51 @@ void check(int dim, double dx) {
   const double H = 0.5;
   const TankResult r = run_tank(dim, dx, H, 0.5, 2.0);
   const double speed_limit = 0.005 * std::sqrt(9.81 * H);
-  std::printf("[hydrostatic tank %dD, dx=%.3f, t=2 s] pressure error %.4f (threshold 0.03; from the still-water "
-              "level instead: %.4f); max speed %.2e m/s (threshold %.2e); surface spread %.2e m (threshold %.2e)\n",
-              dim, dx, r.pressure_error, r.pressure_error_physical, r.max_speed, speed_limit, r.surface_spread, 0.5 * dx);
+  std::printf("[hydrostatic tank %dD, dx=%.3f, t=2 s] pressure error %.4f (threshold 0.03); max speed %.2e m/s "
+              "(threshold %.2e); surface spread %.2e m (threshold %.2e)\n",
+              dim, dx, r.pressure_error, r.max_speed, speed_limit, r.surface_spread, 0.5 * dx);
   EXPECT_LT(r.pressure_error, 0.03);
   EXPECT_LT(r.max_speed, speed_limit);
   EXPECT_LT(r.surface_spread, 0.5 * dx);
 }
 
-// One step from rest, Δx = 0.05 m: the pressure below the top two layers within 3% of ρgd, d from the
-// p = 0 row, and the speed after the step under 0.5% of √(gH).
-void check_first_projection(int dim) {
+// One step from rest, Δx = 0.05 m: the pressure below the top two layers within 3% of ρgd, d from the water's
+// level H (half_spacing) or from the top row's centres (zero), and the speed after the step under 0.5% of √(gH).
+void check_first_projection(int dim, scenarios::FreeSurfacePressure condition) {
   const double H = 0.5, dx = 0.05;
-  const scenarios::Scenario s = still_tank(dim, dx, H, 0.5, 1.0);
+  scenarios::Scenario s = still_tank(dim, dx, H, 0.5, 1.0);
+  s.solver.free_surface_pressure = condition;
   auto seed = geometry::seed_particles(s);
   sim::IsphSolver solver(tools::make_isph_config(s, seed));
   sim::Particles& p = seed.particles;
   sim::PhaseTimes times;
   const sim::StepReport r = solver.step(p, solver.stable_time_step(p), 1, times);
-  const double surface = H - 0.5 * dx;  // centre of the top particle row, where p = 0 is imposed
+  const bool zero = condition == scenarios::FreeSurfacePressure::Zero;
+  const double surface = zero ? H - 0.5 * dx : H;
   double worst = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != sim::Kind::Fluid) continue;
     const double d = surface - p.position[i][dim - 1];
-    if (d < 2.5 * dx) continue;
+    if (H - p.position[i][dim - 1] < 3.0 * dx) continue;  // below the top two layers
     const double exact = 1000.0 * 9.81 * d;
     worst = std::max(worst, std::abs(p.pressure[i] - exact) / exact);
   }
   const double speed_limit = 0.005 * std::sqrt(9.81 * H);
-  std::printf("[first projection %dD] max |p - rho g d|/(rho g d) = %.4f (threshold 0.03); max speed after the step "
-              "%.2e m/s (threshold %.2e); PPE iterations %d\n", dim, worst, r.max_speed, speed_limit, r.ppe_iterations);
+  std::printf("[first projection %dD, free_surface_pressure %s] max |p - rho g d|/(rho g d) = %.4f (threshold 0.03); "
+              "max speed after the step %.2e m/s (threshold %.2e); PPE iterations %d\n", dim,
+              zero ? "zero, d from the top row" : "half_spacing, d from the level", worst, r.max_speed, speed_limit,
+              r.ppe_iterations);
   EXPECT_LT(worst, 0.03);
   EXPECT_LT(r.max_speed, speed_limit);
 }
 
 }  // namespace
 
-TEST(HydrostaticProjection, TwoD) { check_first_projection(2); }
-TEST(HydrostaticProjection, ThreeD) { check_first_projection(3); }
+TEST(HydrostaticProjection, TwoD) { check_first_projection(2, scenarios::FreeSurfacePressure::HalfSpacing); }
+TEST(HydrostaticProjection, ThreeD) { check_first_projection(3, scenarios::FreeSurfacePressure::HalfSpacing); }
+TEST(HydrostaticProjection, TwoDWithZeroAtTheSurfaceParticles) {
+  check_first_projection(2, scenarios::FreeSurfacePressure::Zero);
+}
 
 TEST(HydrostaticTank, TwoDimensionsAfterTwoSeconds) { check(2, 0.025); }
 

@@ -1,4 +1,5 @@
 #include "inundate/tools/open_boundaries.hpp"
+#include "inundate/tools/solver_setup.hpp"
 
 #include <cstdio>
 #include <stdexcept>
@@ -94,7 +95,7 @@ fo::OpenBoundaries make_open_boundaries(const sc::Scenario& s, const geometry::S
   }
   try {
     fo::OpenBoundaries open(std::move(faces), seed.particles, s.dx, s.dimension,
-                            {s.gravity[0], s.gravity[1], s.gravity[2]}, s.fluid.density);
+                            {s.gravity[0], s.gravity[1], s.gravity[2]}, s.fluid.density, free_surface_pressure(s));
     for (std::size_t k = 0; k < open.size(); ++k)
       if (info) info(lines[k] + "; " + std::to_string(open.open_cells(k)) + " open lattice cells across the face");
     return open;

@@ -6,6 +6,13 @@
 
 namespace inundate::tools {
 
+double free_surface_pressure(const scenarios::Scenario& s) {
+  if (s.solver.free_surface_pressure == scenarios::FreeSurfacePressure::Zero) return 0.0;
+  const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] +
+                             (s.dimension == 3 ? s.gravity[2] * s.gravity[2] : 0.0));
+  return s.fluid.density * g * 0.5 * s.dx;
+}
+
 sim::IsphConfig make_isph_config(const scenarios::Scenario& s, const geometry::SeedResult& seed) {
   sim::IsphConfig c;
   c.dimension = s.dimension;
@@ -19,6 +26,7 @@ sim::IsphConfig make_isph_config(const scenarios::Scenario& s, const geometry::S
   c.cfl = s.solver.cfl;
   c.alpha = s.solver.alpha;
   c.beta = s.solver.free_surface_beta;
+  c.surface_pressure = free_surface_pressure(s);
   c.ppe_tolerance = s.solver.ppe_tolerance;
   c.ppe_max_iterations = s.solver.ppe_max_iterations;
   c.shifting = s.solver.shifting;

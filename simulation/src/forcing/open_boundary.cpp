@@ -25,8 +25,8 @@ std::int64_t last_site(double hi, double dx) { return static_cast<std::int64_t>(
 }  // namespace
 
 OpenBoundaries::OpenBoundaries(std::vector<OpenFace> faces, const Particles& seeded, double dx, int dimension,
-                               const Vec3& gravity, double density)
-    : dx_(dx), dimension_(dimension), g_(norm(gravity)), density_(density) {
+                               const Vec3& gravity, double density, double surface_pressure)
+    : dx_(dx), dimension_(dimension), g_(norm(gravity)), density_(density), surface_pressure_(surface_pressure) {
   const int v = dimension - 1;
   for (OpenFace& spec : faces) {
     if (spec.axis < 0 || spec.axis >= v)
@@ -121,7 +121,8 @@ int OpenBoundaries::face_of_buffer(const Vec3& x) const {
 }
 
 double OpenBoundaries::hydrostatic(double level, double z) const {
-  return density_ * g_ * std::max(level - 0.5 * dx_ - z, 0.0);
+  // p = surface_pressure at the top row's centres, half a spacing below the level.
+  return density_ * g_ * std::max(level - 0.5 * dx_ - z, 0.0) + surface_pressure_;
 }
 
 // u = U n_in + V t̂, hydrostatic pressure under the prescribed level.

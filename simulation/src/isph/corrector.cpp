@@ -7,6 +7,9 @@ void pressure_gradient(const Particles& p, const std::vector<double>& pressure, 
                        const std::vector<Vec3>& u_star, double dt, const StepContext& c, std::vector<Vec3>& grad) {
   const auto N = static_cast<std::int64_t>(p.size());
   grad.assign(p.size(), Vec3{});
+  // The symmetric form p_j + p_i is consistent at the free surface only with p = 0 there: it takes the pressures
+  // relative to the surface particles' value.
+  const double surface_pair = 2.0 * c.surface_pressure;
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
@@ -21,7 +24,7 @@ void pressure_gradient(const Particles& p, const std::vector<double>& pressure, 
       const double pj = p.is_water(j)
                             ? pressure[j]  // fluid, or an open-boundary particle's prescribed (Dirichlet) pressure
                             : pi + solid_pressure_offset(p, static_cast<std::size_t>(i), j, u_star[i], dt, c.config);
-      s += xij * (f * (corrected_interior ? pj - pi : pj + pi));
+      s += xij * (f * (corrected_interior ? pj - pi : pj + pi - surface_pair));
     }
     s *= c.volume;
     if (!corrected) s *= c.gradient_scale;

@@ -77,6 +77,7 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
   isph::StepContext c{config_, kernel_, list_, std::pow(config_.dx, dim), n0_, 0.01 * config_.h * config_.h};
   isph::lattice_operator_scales(kernel_, config_.dx, c.eta2, c.gradient_scale, c.laplacian_scale);
   c.surface_asymmetry = isph::lattice_surface_asymmetry(kernel_, config_.dx);
+  c.surface_pressure = config_.surface_pressure;
   const auto N = static_cast<std::int64_t>(p.size());
   StepReport report;
   report.dt = dt;

@@ -123,7 +123,7 @@ void reach_from(const Particles& p, const StepContext& c, const std::vector<std:
 }
 
 // Each connected group of the interior fluid particles not `reached` (so none touches the free surface) gets its
-// sparsest particle as p = 0 (the first such in the search from the group's lowest index). The search marks the
+// sparsest particle as a free-surface particle (the first such in the search from the group's lowest index). The search marks the
 // groups it walks as reached.
 std::int64_t anchor_sealed_groups(const Particles& p, const std::vector<double>& n, const StepContext& c,
                                   std::vector<std::uint8_t>& reached, std::vector<std::uint8_t>& surface) {
@@ -176,7 +176,8 @@ std::int64_t complete_free_surface(const Particles& p, const std::vector<double>
   }
   // Every connected group of interior fluid particles must touch the free surface, or its pressure is fixed
   // only up to a constant (a pure Neumann problem: the PPE is singular). A group that does not — fluid sealed
-  // in by walls, or a clump that the criteria above left without surface — gets its sparsest particle as p = 0.
+  // in by walls, or a clump that the criteria above left without surface — gets its sparsest particle as a
+  // free-surface (Dirichlet) particle.
   // The groups that do are found by a parallel search from the particles next to the surface (a serial search
   // over every group took 0.2 s a step at 10⁶ particles).
   std::vector<std::uint8_t> reached(p.size(), 0);

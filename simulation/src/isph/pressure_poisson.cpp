@@ -76,6 +76,8 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
         // A_ij (p_i − p_j) with p_j = p_i + ρ0 c_ij: a known term.
         known -= a * solid_pressure_offset(p, static_cast<std::size_t>(i), j, u_star[i], dt, c.config);
         diagonal_sum -= a;
+      } else if (unknown[j] < 0) {
+        known -= a * c.surface_pressure;  // a free-surface particle: p_j prescribed
       } else if (unknown[j] > r) {  // the upper triangle; A_ji of an earlier row is the same float
         column[out] = unknown[j];
         value[out] = static_cast<float>(a);  // row scaled by −1: positive diagonal
@@ -113,7 +115,10 @@ void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unkno
   pressure.resize(p.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < N; ++i)
-    pressure[i] = unknown[i] >= 0 ? solution[unknown[i]] : p.kind[i] == Kind::Open ? p.pressure[i] : 0.0;
+    pressure[i] = unknown[i] >= 0              ? solution[unknown[i]]
+                  : p.kind[i] == Kind::Open    ? p.pressure[i]
+                  : p.kind[i] == Kind::Fluid   ? c.surface_pressure
+                                               : 0.0;
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t s = 0; s < N; ++s) {
     if (p.is_water(static_cast<std::size_t>(s))) continue;

@@ -31,11 +31,13 @@ void solid_reaction_forces(const Particles& p, const std::vector<double>& pressu
       const double pi = pressure[i];
       const double ps = pi + solid_pressure_offset(p, static_cast<std::size_t>(i), static_cast<std::size_t>(s),
                                                    u_star[i], dt, c.config);
-      // The symmetric form: exactly the fluid's term when the fluid uses it (kernel_gradient_correction off;
-      // free-surface particles, p_i = 0, with their L_i). With the corrected difference form on, the fluid's
-      // term depends on p_s − p_i only and its reaction would not be the surface pressure force (a submerged
-      // body would be pushed down by hydrostatics); the body then takes the symmetric form of the same
-      // pressures, Σ_i V² (p_i + p_s) ∇W_is, the SPH estimate of ∮ p n dA, and the exchange is equal and
+      // The symmetric form: the fluid's term when the fluid uses it (kernel_gradient_correction off; free-surface
+      // particles with their L_i), but of the pressures themselves where the fluid takes them relative to the
+      // free-surface value (pressure_gradient): the body's wetted part carries the surface pressure ρ0|g|Δx/2
+      // (config.surface_pressure) that the fluid's own surface does not feel. With the corrected difference form
+      // on, the fluid's term depends on p_s − p_i only and its reaction would not be the surface pressure force
+      // (a submerged body would be pushed down by hydrostatics); the body then takes the symmetric form of the
+      // same pressures, Σ_i V² (p_i + p_s) ∇W_is, the SPH estimate of ∮ p n dA, and the exchange is equal and
       // opposite only to the accuracy of the two forms' agreement.
       const bool corrected = !corrected_interior && (surface[i] & 1);
       Vec3 g = xis * (w * (ps + pi)) * V;

@@ -28,6 +28,7 @@ struct StepContext {
   double laplacian_scale = 1.0;
   // |Σ_j V ∇W_ij| of a particle in the top row of a half-filled lattice: the asymmetry of a flat free surface.
   double surface_asymmetry = 1.0;
+  double surface_pressure = 0.0;  // config.surface_pressure: the pressure of the free-surface particles
 };
 
 // |Σ_j V ∇W_ij| for a particle on the flat top of a lattice of spacing dx.
@@ -106,7 +107,7 @@ inline double solid_pressure_offset(const Particles& p, std::size_t i, std::size
 
 // PPE (Asai et al. 2012, step 2): ∇²p_i = (ρ0/Δt) ∇·u*_i + α (ρ0 − ρ*_i)/Δt², with
 // ρ*_i = ρⁿ_i (1 − Δt ∇·u*_i) (linearised continuity), on the fluid particles that are not on the free
-// surface (p = 0 there). Solid neighbours enter with their mirror value (solid_pressure_offset), open-boundary
+// surface (p = config.surface_pressure there). Solid neighbours enter with their mirror value (solid_pressure_offset), open-boundary
 // neighbours with their prescribed pressure (Dirichlet), both known terms: the unknowns are fluid pressures
 // only. `unknown[i]` is the row of particle i or -1. Rows are scaled so that the diagonal is positive.
 void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
@@ -114,7 +115,7 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
                                const std::vector<Vec3>& u_star, const StepContext& c, double dt,
                                std::vector<std::int32_t>& unknown, PoissonSystem& system);
 
-// Scatters the solution to the fluid (p = 0 on the free surface) and gives each wall and body particle next to
+// Scatters the solution to the fluid (config.surface_pressure on the free surface) and gives each wall and body particle next to
 // fluid the Shepard average of its neighbours' mirror values, each dummy its wall particle's (for output and
 // gauges only).
 void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unknown,
@@ -123,8 +124,9 @@ void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unkno
 
 // ∇p_i: symmetric form Σ_j V (p_i + p_j) ∇W_ij (momentum conserving, always repulsive), scaled to the
 // lattice; with kernel gradient correction on, the first-order-exact difference form L_i Σ_j V (p_j − p_i) ∇W_ij.
-// Free-surface particles (p_i = 0, where both forms agree) always get L_i: their support is truncated, and
-// uncorrected they would feel about half the hydrostatic gradient and sink into the layer below.
+// The symmetric form takes the pressures relative to the free-surface value (config.surface_pressure), with which
+// it is consistent. Free-surface particles (where both forms then agree) always get L_i: their support is
+// truncated, and uncorrected they would feel about half the hydrostatic gradient and sink into the layer below.
 // Solid neighbours take their mirror value p_i + ρ0 c_is (solid_pressure_offset).
 void pressure_gradient(const Particles& p, const std::vector<double>& pressure, const std::vector<Mat3>& L,
                        const std::vector<std::uint8_t>& surface, bool corrected_interior,

@@ -34,6 +34,7 @@ TEST(Defaults, MinimalTwoDimensionalScenarioGetsEveryDefault) {
   EXPECT_EQ(scenario.solver.shifting_scale, ShiftingScale::Flow);
   EXPECT_EQ(scenario.solver.smagorinsky, solver.smagorinsky);
   EXPECT_EQ(scenario.solver.smagorinsky_cs, solver.smagorinsky_cs);
+  EXPECT_EQ(scenario.solver.free_surface_pressure, FreeSurfacePressure::HalfSpacing);
   EXPECT_EQ(scenario.solver.wall_friction, WallFriction::None);
   EXPECT_EQ(scenario.solver.wall_roughness, solver.wall_roughness);
   EXPECT_EQ(scenario.solver.kernel_gradient_correction, solver.kernel_gradient_correction);

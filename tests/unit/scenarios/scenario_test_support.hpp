@@ -219,6 +219,7 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(s.shifting_scale, t.shifting_scale);
   EXPECT_EQ(s.smagorinsky, t.smagorinsky);
   EXPECT_EQ(s.smagorinsky_cs, t.smagorinsky_cs);
+  EXPECT_EQ(s.free_surface_pressure, t.free_surface_pressure);
   EXPECT_EQ(s.wall_friction, t.wall_friction);
   EXPECT_EQ(s.wall_roughness, t.wall_roughness);
   EXPECT_EQ(s.kernel_gradient_correction, t.kernel_gradient_correction);

@@ -228,6 +228,12 @@ enum class ShiftingScale { Flow, Constant };
 // at the scale of a city); `LogLaw` applies the wall shear stress of the rough-wall log law (README, Method).
 enum class WallFriction { None, LogLaw };
 
+// The pressure prescribed at the free-surface particles: `HalfSpacing`, the hydrostatic ρ0|g|Δx/2 at their centres,
+// half a spacing below the surface the particles fill (so that pressures, wall loads and the forces on bodies are
+// those of the water's real depth); `Zero`, p = 0 at the centres (the textbook condition: the pressures are then
+// those of a level Δx/2 lower). The flow is the same with either: it sees differences of pressure only.
+enum class FreeSurfacePressure { HalfSpacing, Zero };
+
 struct FluidSettings {
   double density = 1000.0;              // kg/m^3
   double kinematic_viscosity = 1.0e-6;  // m^2/s
@@ -239,6 +245,7 @@ struct SolverSettings {
   double cfl = 0.2;                     // Δt ≤ cfl · h / |u|max
   double alpha = 0.01;                  // density-invariance relaxation in the PPE source, [0,1]
   double free_surface_beta = 0.97;      // n_i < beta · n0 → free surface
+  FreeSurfacePressure free_surface_pressure = FreeSurfacePressure::HalfSpacing;
   double ppe_tolerance = 1.0e-6;        // relative residual |b − Ax|/|b|
   int ppe_max_iterations = 1000;
   bool shifting = true;

@@ -53,8 +53,10 @@ class OpenBoundaries {
   // open when no solid particle lies in it anywhere across the buffer, nor above it in its column (the ground
   // under the lowest solid layer holds no particles). Throws std::invalid_argument naming the face when a face
   // has no open cell, a buffer is thinner than Δx, or two buffers overlap.
+  // Buffer pressures are hydrostatic below a level plus `surface_pressure`, the solver's free-surface value
+  // (IsphConfig::surface_pressure), so that they meet the interior's pressures.
   OpenBoundaries(std::vector<OpenFace> faces, const Particles& seeded, double dx, int dimension, const Vec3& gravity,
-                 double density);
+                 double density, double surface_pressure = 0.0);
 
   bool empty() const { return faces_.empty(); }
   std::size_t size() const { return faces_.size(); }
@@ -89,8 +91,9 @@ class OpenBoundaries {
   };
 
   double distance_inside(const Face& f, const Vec3& x) const;  // ξ: from the face inwards
-  // ρ0 g (η − Δx/2 − z), zero above: the solver sets p = 0 at the centres of the free-surface particles, which lie
-  // Δx/2 below the water's surface η, so the fluid's own hydrostatic pressure is zero there too.
+  // ρ0 g (η − Δx/2 − z), zero above, plus the solver's surface pressure: the solver prescribes that at the centres
+  // of the free-surface particles, which lie Δx/2 below the water's surface η, so the fluid's own hydrostatic
+  // pressure is the same there.
   double hydrostatic(double level, double z) const;
   // The face's cross-section cell of x (index into Face::open), −1 outside it.
   std::int64_t cell_of(const Face& f, const Vec3& x) const;
@@ -104,6 +107,7 @@ class OpenBoundaries {
   int dimension_ = 2;
   double g_ = 9.81;       // |gravity|
   double density_ = 1000.0;
+  double surface_pressure_ = 0.0;  // the solver's free-surface pressure (IsphConfig::surface_pressure)
   std::int64_t next_id_ = 0;
 };
 

@@ -17,6 +17,11 @@ struct IsphConfig {
   double cfl = 0.2;
   double alpha = 0.01;   // PPE source blend (density-invariance weight)
   double beta = 0.97;    // free surface when n_i < β n0
+  // The Dirichlet value of the free-surface particles. p = 0 holds at the surface the particles fill, which lies
+  // half a spacing beyond their centres: there the hydrostatic ρ0|g|Δx/2 (tools: solver.free_surface_pressure).
+  // A constant: the corrected difference form of the gradient does not see it, only the pressures do (gauges,
+  // loads on bodies, the wall pressure).
+  double surface_pressure = 0.0;
   double ppe_tolerance = 1e-6;
   int ppe_max_iterations = 1000;
 
