@@ -93,11 +93,33 @@ double lattice_surface_asymmetry(const Kernel& kernel, double dx) {
 
 namespace {
 
+// Two fluid particles are linked in the PPE, for the search for sealed groups, when their Laplacian weight is at
+// least 1% of a lattice neighbour's (Wendland C2 with h = 1.3Δx: closer than 2.26Δx). A clump held to the rest of
+// the water by weaker weights alone has a pressure that the solver fixes only up to a huge constant: three
+// particles squeezed into a tank's corner by a dam-break front reached 2×10⁸ Pa with the symmetric gradient and
+// left the tank. Returns the squared distance.
+double link_radius2(const StepContext& c) {
+  const double dx = c.config.dx;
+  auto weight = [&](double r) { return c.kernel.gradient_factor(r) * r * r / (r * r + c.eta2); };
+  const double target = 0.01 * weight(dx);
+  double lo = dx, hi = c.kernel.support();
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (std::abs(weight(mid)) >= std::abs(target) ? lo : hi) = mid;
+  }
+  return lo * lo;
+}
+
+inline bool linked(const Particles& p, std::size_t i, std::size_t j, double link2) {
+  return norm2(p.position[i] - p.position[j]) < link2;
+}
+
 // Marks (reached = 1) every interior fluid particle connected through interior fluid to a particle of `frontier`:
 // a level-synchronous breadth-first search, each level's particles taken in parallel. The set reached does not
 // depend on which thread gets there first, only the order of the next level does.
 void reach_from(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& surface,
                 std::vector<std::uint32_t> frontier, std::vector<std::uint8_t>& reached) {
+  const double link2 = link_radius2(c);
   std::vector<std::uint32_t> next;
   while (!frontier.empty()) {
     next.clear();
@@ -110,7 +132,7 @@ void reach_from(const Particles& p, const StepContext& c, const std::vector<std:
         const std::uint32_t i = frontier[k];
         for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
           const auto j = c.list.index[q];
-          if (p.kind[j] != Kind::Fluid || (surface[j] & 1)) continue;
+          if (p.kind[j] != Kind::Fluid || (surface[j] & 1) || !linked(p, i, j, link2)) continue;
           std::atomic_ref<std::uint8_t> r(reached[j]);
           if (r.load(std::memory_order_relaxed) == 0 && r.exchange(1, std::memory_order_relaxed) == 0) mine.push_back(j);
         }
@@ -128,6 +150,7 @@ void reach_from(const Particles& p, const StepContext& c, const std::vector<std:
 std::int64_t anchor_sealed_groups(const Particles& p, const std::vector<double>& n, const StepContext& c,
                                   std::vector<std::uint8_t>& reached, std::vector<std::uint8_t>& surface) {
   const std::size_t N = p.size();
+  const double link2 = link_radius2(c);
   std::vector<std::size_t> stack;
   std::int64_t anchored = 0;
   for (std::size_t seed = 0; seed < N; ++seed) {
@@ -141,7 +164,7 @@ std::int64_t anchor_sealed_groups(const Particles& p, const std::vector<double>&
       if (n[i] < n[sparsest]) sparsest = i;
       for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
         const auto j = c.list.index[q];
-        if (p.kind[j] != Kind::Fluid || (surface[j] & 1) || reached[j]) continue;
+        if (p.kind[j] != Kind::Fluid || (surface[j] & 1) || reached[j] || !linked(p, i, j, link2)) continue;
         reached[j] = 1;
         stack.push_back(j);
       }
@@ -182,11 +205,20 @@ std::int64_t complete_free_surface(const Particles& p, const std::vector<double>
   // over every group took 0.2 s a step at 10⁶ particles).
   std::vector<std::uint8_t> reached(p.size(), 0);
   std::vector<std::uint32_t> frontier;
-  for (std::int64_t i = 0; i < N; ++i)
-    if (surface[i] == 2) {
-      reached[i] = 1;
-      frontier.push_back(static_cast<std::uint32_t>(i));
+  const double link2 = link_radius2(c);
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (std::int64_t i = 0; i < N; ++i) {
+    if (surface[i] != 2) continue;
+    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
+      const auto j = c.list.index[q];
+      if (p.kind[j] == Kind::Fluid && (surface[j] & 1) && linked(p, static_cast<std::size_t>(i), j, link2)) {
+        reached[i] = 1;
+        break;
+      }
     }
+  }
+  for (std::int64_t i = 0; i < N; ++i)
+    if (reached[i]) frontier.push_back(static_cast<std::uint32_t>(i));
   reach_from(p, c, surface, std::move(frontier), reached);
   return anchor_sealed_groups(p, n, c, reached, surface);
 }
