@@ -23,6 +23,7 @@
 //     wall_friction: none           # none | log_law
 //     wall_roughness: 0             # m, >= 0 (equivalent sand roughness k_s; 0 = smooth)
 //     kernel_gradient_correction: false
+//     collision_distance: 0         # [0, 1] (x dx; 0 = off)
 //     dt_max: 0.01                  # > 0
 //     dt_initial: 0                 # >= 0 and <= dt_max; 0 = from the body-force limit
 //     reorder_interval: 20          # integer >= 1

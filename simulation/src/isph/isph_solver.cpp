@@ -168,6 +168,7 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
     x_new[i] += u_new[i] * dt;
   }
   if (config_.shifting) isph::shift_particles(p, x_new, u_new, surface_, Lp, c, dt, grad_p_, shift_du_);  // ∇p is spent
+  if (config_.collision_distance > 0.0) report.collided = isph::collide_close_pairs(p, x_new, u_new, c, dt, grad_p_);
   if (constraint_) constraint_(p, x_new, u_new);
 
   // Failure checks before anything is committed.

@@ -164,4 +164,14 @@ void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>
 inline constexpr double kShiftingRestFraction = 0.01;
 double shifting_flow_factor(const Particles& p, const std::vector<Vec3>& u, double dt, const StepContext& c);
 
+// Collision of close fluid pairs (config.collision_distance > 0; the collision model of Koshizuka & Oka's MPS,
+// 1996, as MPS codes use it): every pair of fluid particles closer than collision_distance·Δx at the new positions
+// x that still approach each other exchanges the part (1 + e)/2 of their approach velocity along the line between
+// them, e = kCollisionRestitution, each particle summing its pairs at once (Jacobi). Equal masses: momentum is
+// conserved pair by pair, and a pair's kinetic energy only falls. Positions follow by Δt times the velocity change.
+// `du` is a work array. Returns the number of fluid particles that collided.
+inline constexpr double kCollisionRestitution = 0.2;
+std::int64_t collide_close_pairs(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u, const StepContext& c,
+                                 double dt, std::vector<Vec3>& du);
+
 }  // namespace inundate::sim::isph

@@ -223,6 +223,7 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(s.wall_friction, t.wall_friction);
   EXPECT_EQ(s.wall_roughness, t.wall_roughness);
   EXPECT_EQ(s.kernel_gradient_correction, t.kernel_gradient_correction);
+  EXPECT_EQ(s.collision_distance, t.collision_distance);
   EXPECT_EQ(s.dt_max, t.dt_max);
   EXPECT_EQ(s.dt_initial, t.dt_initial);
   EXPECT_EQ(s.reorder_interval, t.reorder_interval);

@@ -256,6 +256,7 @@ struct SolverSettings {
   WallFriction wall_friction = WallFriction::None;  // bed friction on walls and terrain
   double wall_roughness = 0.0;          // equivalent sand roughness k_s (m) for log_law; 0 = smooth
   bool kernel_gradient_correction = true;  // corrected difference-form pressure gradient (see README)
+  double collision_distance = 0.0;      // fluid pairs closer than this × dx collide inelastically; 0 = off
   double dt_max = 1.0e-2;               // upper bound on Δt (s)
   double dt_initial = 0.0;              // 0: chosen from the body-force limit
   int reorder_interval = 20;            // steps between reorders of particles by cell

@@ -32,6 +32,8 @@ struct IsphConfig {
   bool smagorinsky = false;
   double smagorinsky_cs = 0.12;
   bool kernel_gradient_correction = true;
+  // Fluid pairs closer than this many spacings collide inelastically (isph/collision.cpp); 0: off.
+  double collision_distance = 0.0;
   // Bed friction: the log law of the wall on fluid next to Kind::Wall particles (isph/wall_function.hpp), with
   // equivalent sand roughness k_s (m; 0 = smooth). Off: the molecular no-slip viscous term alone.
   bool wall_function = false;

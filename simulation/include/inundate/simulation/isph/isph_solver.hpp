@@ -31,6 +31,7 @@ struct StepReport {
   // n_i about n0 that a disordered arrangement of the same volume shows.
   double interior_volume_error = 0.0;
   double max_speed = 0.0;           // fluid, after the step
+  std::int64_t collided = 0;        // fluid particles in a close-pair collision (config.collision_distance > 0)
 };
 
 // A step that cannot be completed. The solver leaves the particles as they were before the step.
