@@ -91,7 +91,7 @@ enum class Status { Completed, Failed, Interrupted };
 const std::vector<std::string>& step_columns() {
   static const std::vector<std::string> columns{"dt", "ppe_iterations", "ppe_residual", "ppe_unknowns",
                                                 "free_surface", "volume_error_mean", "volume_error_max",
-                                                "max_speed", "interior_volume_error"};
+                                                "max_speed", "interior_volume_error", "collided"};
   return columns;
 }
 
@@ -540,7 +540,7 @@ Status Run::advance() {
     steps_.append(state_.time, {dt, static_cast<double>(report.ppe_iterations), report.ppe_residual,
                                 static_cast<double>(report.ppe_unknowns), static_cast<double>(report.free_surface),
                                 report.volume_error_mean, report.volume_error, report.max_speed,
-                                report.interior_volume_error});
+                                report.interior_volume_error, static_cast<double>(report.collided)});
 
     {
       ScopedTimer timer(state_.stats.times.output);
