@@ -114,12 +114,11 @@ inline bool linked(const Particles& p, std::size_t i, std::size_t j, double link
   return norm2(p.position[i] - p.position[j]) < link2;
 }
 
-// Marks (reached = 1) every interior fluid particle connected through interior fluid to a particle of `frontier`:
-// a level-synchronous breadth-first search, each level's particles taken in parallel. The set reached does not
+// Marks (reached = 1) every interior fluid particle connected (closer than √link2) through interior fluid to a
+// particle of `frontier`: a level-synchronous breadth-first search, each level's particles taken in parallel. The set reached does not
 // depend on which thread gets there first, only the order of the next level does.
 void reach_from(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& surface,
-                std::vector<std::uint32_t> frontier, std::vector<std::uint8_t>& reached) {
-  const double link2 = link_radius2(c);
+                double link2, std::vector<std::uint32_t> frontier, std::vector<std::uint8_t>& reached) {
   std::vector<std::uint32_t> next;
   while (!frontier.empty()) {
     next.clear();
@@ -144,13 +143,12 @@ void reach_from(const Particles& p, const StepContext& c, const std::vector<std:
   }
 }
 
-// Each connected group of the interior fluid particles not `reached` (so none touches the free surface) gets its
-// sparsest particle as a free-surface particle (the first such in the search from the group's lowest index). The search marks the
-// groups it walks as reached.
-std::int64_t anchor_sealed_groups(const Particles& p, const std::vector<double>& n, const StepContext& c,
+// Each connected group (links closer than √link2) of the interior fluid particles not `reached` (so none touches the
+// free surface) gets its sparsest particle as a free-surface particle (the first such in the search from the group's
+// lowest index). The search marks the groups it walks as reached.
+std::int64_t anchor_sealed_groups(const Particles& p, const std::vector<double>& n, const StepContext& c, double link2,
                                   std::vector<std::uint8_t>& reached, std::vector<std::uint8_t>& surface) {
   const std::size_t N = p.size();
-  const double link2 = link_radius2(c);
   std::vector<std::size_t> stack;
   std::int64_t anchored = 0;
   for (std::size_t seed = 0; seed < N; ++seed) {
@@ -219,8 +217,8 @@ std::int64_t complete_free_surface(const Particles& p, const std::vector<double>
   }
   for (std::int64_t i = 0; i < N; ++i)
     if (reached[i]) frontier.push_back(static_cast<std::uint32_t>(i));
-  reach_from(p, c, surface, std::move(frontier), reached);
-  return anchor_sealed_groups(p, n, c, reached, surface);
+  reach_from(p, c, surface, link2, std::move(frontier), reached);
+  return anchor_sealed_groups(p, n, c, link2, reached, surface);
 }
 
 }  // namespace inundate::sim::isph
