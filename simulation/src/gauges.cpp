@@ -71,9 +71,9 @@ std::vector<double> GaugeSampler::sample(const Particles& p, const NeighbourList
     for (std::int64_t i = 0; i < N; ++i) {
       if (p.kind[i] != Kind::Fluid) continue;
       int count = 0;
-      for (std::int64_t q = list.begin(i); q < list.end(i) && count < 2; ++q) {
-        const auto j = list.index[q];
+      for (const std::uint32_t j : list.row(i)) {
         if (p.kind[j] == Kind::Fluid && norm(p.position[i] - p.position[j]) < support) ++count;
+        if (count >= 2) break;
       }
       connected[i] = count >= 2;
     }

@@ -117,62 +117,115 @@ void neighbours_of_range(const std::vector<Vec3>& x, const std::vector<Vec3>& xs
   }
 }
 
+// Appends the rows of particles [begin, end) of `pairs` (as neighbours_of_range wrote them, with each row's length
+// in counts[i + 1]) to `out` in the list's code (NeighbourList); counts[i + 1] becomes the row's length in words.
+void encode_rows(const std::vector<std::uint32_t>& pairs, std::size_t begin, std::size_t end,
+                 std::vector<std::int64_t>& counts, std::vector<std::uint16_t>& out) {
+  out.clear();
+  std::size_t q = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const std::size_t n = static_cast<std::size_t>(counts[i + 1]);
+    if (n == 0) continue;  // no words
+    if (n > 0xffff) throw std::runtime_error("neighbour list: more than 65535 neighbours of one particle");
+    const std::size_t head = out.size();
+    out.push_back(0);  // k, counted below
+    std::int64_t previous = static_cast<std::int64_t>(i);
+    std::uint16_t escaped = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t j = pairs[q + k];
+      const std::int64_t d = static_cast<std::int64_t>(j) - previous;
+      if (d <= -32768 || d >= 32768) {
+        out.push_back(static_cast<std::uint16_t>(j & 0xffffu));
+        out.push_back(static_cast<std::uint16_t>(j >> 16));
+        ++escaped;
+      }
+      previous = j;
+    }
+    out[head] = escaped;
+    previous = static_cast<std::int64_t>(i);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t j = pairs[q + k];
+      const std::int64_t d = static_cast<std::int64_t>(j) - previous;
+      out.push_back(d <= -32768 || d >= 32768 ? NeighbourList::kEscape
+                                              : static_cast<std::uint16_t>(static_cast<std::int16_t>(d)));
+      previous = j;
+    }
+    q += n;
+    counts[i + 1] = static_cast<std::int64_t>(out.size() - head);
+  }
+}
+
 }  // namespace
 
 void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double radius, int dimension,
-                          NeighbourList& out, const std::vector<std::uint8_t>* owners) {
+                          NeighbourList& out, const std::vector<std::uint8_t>* owners, std::vector<Vec3>* scratch) {
   // Cells may be smaller than the radius: the stencil reaches ceil(radius/cell) cells each way (the solver uses
   // cells of half the radius: 125 cells and about 230 candidates per particle in 3D instead of 27 and 400).
   const int reach = static_cast<int>(std::ceil(radius / g.cell - 1e-9));
   if ((2 * reach + 1) * (dimension == 3 ? 2 * reach + 1 : 1) > 64)
     throw std::invalid_argument("neighbour list: cells smaller than a third of the radius");
   const std::size_t n = x.size();
+  if (n >= (std::size_t{1} << 32) - 1) throw std::invalid_argument("neighbour list: more than 2^32 - 2 particles");
   const double r2 = radius * radius;
   out.radius = radius;
   out.offset.assign(n + 1, 0);
-  // The list is written in place: rounds of small chunks, each into its own buffer (dynamic schedule), appended
+  // The list is written in place: rounds of small chunks, each into its own buffers (dynamic schedule), appended
   // in order. So the only other memory is the buffers (a few MB), where per-thread lists for the whole range
-  // doubled the list's memory while they were copied (the process's peak at 10^6 particles). The index keeps
-  // its capacity from the last step, 20% more than that step's pairs; the first call counts them first.
-  std::vector<Vec3> xs(n);
+  // doubled the list's memory while they were copied (the process's peak at 10^6 particles). The code keeps
+  // its capacity from the last step, 20% more than that step's words; the first call counts them first.
+  std::vector<Vec3> own;
+  std::vector<Vec3>& xs = scratch ? *scratch : own;
+  xs.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t q = 0; q < n; ++q) xs[q] = x[g.sorted[q]];
-  const std::size_t previous = out.index.size();
-  out.index.clear();
-  if (previous == 0 && out.index.capacity() == 0) {
-    std::size_t pairs = 0;
-#pragma omp parallel reduction(+ : pairs)
+  const std::size_t previous = out.code.size();
+  out.code.clear();
+  if (previous == 0 && out.code.capacity() == 0) {
+    std::size_t words = 0;
+#pragma omp parallel reduction(+ : words)
     {
-      std::vector<std::uint32_t> scratch;
+      std::vector<std::uint32_t> pairs;
+      std::vector<std::uint16_t> code;
+      std::vector<std::int64_t> counts;
 #pragma omp for schedule(dynamic, 4096)
       for (std::size_t i = 0; i < n; ++i) {
-        scratch.clear();
-        neighbours_of_range(x, xs, g, r2, reach, dimension, owners, i, i + 1, scratch, out.offset);  // rewritten below
-        pairs += scratch.size();
+        pairs.clear();
+        neighbours_of_range(x, xs, g, r2, reach, dimension, owners, i, i + 1, pairs, out.offset);  // rewritten below
+        encode_rows(pairs, i, i + 1, out.offset, code);
+        words += code.size();
       }
     }
-    out.index.reserve(pairs + pairs / 5);
-  } else if (out.index.capacity() < previous + previous / 10) {
-    std::vector<std::uint32_t>().swap(out.index);  // freed before the new block: no copy, no overlap
-    out.index.reserve(previous + previous / 5);
+    out.code.reserve(words + words / 5 + 1);
+  } else if (out.code.capacity() < previous + previous / 10) {
+    std::vector<std::uint16_t>().swap(out.code);  // freed before the new block: no copy, no overlap
+    out.code.reserve(previous + previous / 5);
   }
   constexpr std::size_t kChunk = 1024;
   const int nthreads = omp_get_max_threads();
   const std::size_t per_round = static_cast<std::size_t>(4 * nthreads);
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<std::vector<std::uint32_t>> buffer(per_round);
+  std::vector<std::vector<std::uint32_t>> pairs(per_round);
+  std::vector<std::vector<std::uint16_t>> code(per_round);
+  std::vector<std::size_t> found(per_round);
+  std::size_t total = 0;
   for (std::size_t first = 0; first < chunks; first += per_round) {
     const std::size_t last = std::min(chunks, first + per_round);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nthreads)
     for (std::size_t c = first; c < last; ++c) {
-      std::vector<std::uint32_t>& mine = buffer[c - first];
+      const std::size_t b = c * kChunk, e = std::min(n, (c + 1) * kChunk);
+      std::vector<std::uint32_t>& mine = pairs[c - first];
       mine.clear();
-      neighbours_of_range(x, xs, g, r2, reach, dimension, owners, c * kChunk, std::min(n, (c + 1) * kChunk), mine,
-                          out.offset);
+      neighbours_of_range(x, xs, g, r2, reach, dimension, owners, b, e, mine, out.offset);
+      found[c - first] = mine.size();
+      encode_rows(mine, b, e, out.offset, code[c - first]);
     }
-    for (std::size_t c = first; c < last; ++c)
-      out.index.insert(out.index.end(), buffer[c - first].begin(), buffer[c - first].end());
+    for (std::size_t c = first; c < last; ++c) {
+      out.code.insert(out.code.end(), code[c - first].begin(), code[c - first].end());
+      total += found[c - first];
+    }
   }
+  out.code.push_back(0);  // read ahead by the last row's iterator
+  out.pair_count = total;
   for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
 }
 

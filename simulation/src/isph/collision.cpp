@@ -15,8 +15,7 @@ std::int64_t collide_close_pairs(const Particles& p, std::vector<Vec3>& x, std::
     du[i] = Vec3{};
     if (p.kind[i] != Kind::Fluid) continue;
     Vec3 d{};
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-      const auto j = c.list.index[q];
+    for (const std::uint32_t j : c.list.row(i)) {
       if (p.kind[j] != Kind::Fluid) continue;
       const Vec3 xij = x[i] - x[j];
       const double r2 = norm2(xij);

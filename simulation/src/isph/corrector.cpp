@@ -17,8 +17,7 @@ void pressure_gradient(const Particles& p, const std::vector<double>& pressure, 
     const double pi = pressure[i];
     const bool free_surface = surface[i] & 1;
     const bool corrected = corrected_interior || free_surface;
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-      const auto j = c.list.index[q];
+    for (const std::uint32_t j : c.list.row(i)) {
       const Vec3 xij = p.position[i] - p.position[j];
       const double f = c.kernel.gradient_factor(norm(xij));
       const double pj = p.is_water(j)

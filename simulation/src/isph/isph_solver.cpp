@@ -69,7 +69,7 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
     for (std::size_t i = 0; i < p.size(); ++i)
       owners_[i] = p.kind[i] == Kind::Dummy ? 0 : p.is_water(i) ? 1 : 2;
     const CellGrid g = build_cell_grid(p.position, 0.5 * support, dim);
-    build_neighbour_list(p.position, g, support, dim, list_, &owners_);
+    build_neighbour_list(p.position, g, support, dim, list_, &owners_, &x_new_);  // x_new_ is spent until the corrector
   }
   times.neighbours += seconds_since(t0);
   t0 = Clock::now();

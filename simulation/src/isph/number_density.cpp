@@ -48,8 +48,8 @@ std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<d
     Vec3 g{};  // Σ_j ∇W_ij
     // M = −V Σ_j F(r) x_ij ⊗ x_ij is symmetric: its upper triangle only (xx, xy, xz, yy, yz, zz).
     double mxx = 0, mxy = 0, mxz = 0, myy = 0, myz = 0, mzz = 0;
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-      const Vec3 xij = xi - x[c.list.index[q]];
+    for (const std::uint32_t j : c.list.row(i)) {
+      const Vec3 xij = xi - x[j];
       const double r = norm(xij);
       s += c.kernel.value(r);
       const double f = c.kernel.gradient_factor(r);
@@ -129,8 +129,7 @@ void reach_from(const Particles& p, const StepContext& c, const std::vector<std:
 #pragma omp for schedule(dynamic, 256) nowait
       for (std::int64_t k = 0; k < F; ++k) {
         const std::uint32_t i = frontier[k];
-        for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-          const auto j = c.list.index[q];
+        for (const std::uint32_t j : c.list.row(i)) {
           if (p.kind[j] != Kind::Fluid || (surface[j] & 1) || !linked(p, i, j, link2)) continue;
           std::atomic_ref<std::uint8_t> r(reached[j]);
           if (r.load(std::memory_order_relaxed) == 0 && r.exchange(1, std::memory_order_relaxed) == 0) mine.push_back(j);
@@ -160,8 +159,7 @@ std::int64_t anchor_sealed_groups(const Particles& p, const std::vector<double>&
       const std::size_t i = stack.back();
       stack.pop_back();
       if (n[i] < n[sparsest]) sparsest = i;
-      for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-        const auto j = c.list.index[q];
+      for (const std::uint32_t j : c.list.row(i)) {
         if (p.kind[j] != Kind::Fluid || (surface[j] & 1) || reached[j] || !linked(p, i, j, link2)) continue;
         reached[j] = 1;
         stack.push_back(j);
@@ -170,8 +168,7 @@ std::int64_t anchor_sealed_groups(const Particles& p, const std::vector<double>&
     surface[sparsest] = 1;
     ++anchored;
     // Its neighbours are now next to the surface.
-    for (std::int64_t q = c.list.begin(sparsest); q < c.list.end(sparsest); ++q) {
-      const auto j = c.list.index[q];
+    for (const std::uint32_t j : c.list.row(sparsest)) {
       if (p.kind[j] == Kind::Fluid && !(surface[j] & 1)) surface[j] = 2;
     }
   }
@@ -187,8 +184,7 @@ std::int64_t complete_free_surface(const Particles& p, const std::vector<double>
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid || surface[i] & 1) continue;
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-      const auto j = c.list.index[q];
+    for (const std::uint32_t j : c.list.row(i)) {
       if (p.kind[j] == Kind::Fluid && (surface[j] & 1)) {
         surface[i] = 2;
         break;
@@ -207,8 +203,7 @@ std::int64_t complete_free_surface(const Particles& p, const std::vector<double>
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (surface[i] != 2) continue;
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-      const auto j = c.list.index[q];
+    for (const std::uint32_t j : c.list.row(i)) {
       if (p.kind[j] == Kind::Fluid && (surface[j] & 1) && linked(p, static_cast<std::size_t>(i), j, link2)) {
         reached[i] = 1;
         break;

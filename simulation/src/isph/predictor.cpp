@@ -12,8 +12,7 @@ void smagorinsky_viscosity(const Particles& p, const StepContext& c, std::vector
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
     double g[3][3] = {};  // ∂u_a/∂x_b = Σ_j V (u_j − u_i)_a (∇W)_b
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-      const auto j = c.list.index[q];
+    for (const std::uint32_t j : c.list.row(i)) {
       const Vec3 xij = p.position[i] - p.position[j];
       const Vec3 gw = c.kernel.gradient(xij, norm(xij)) * c.volume;
       const Vec3 du = p.velocity[j] - p.velocity[i];
@@ -47,8 +46,7 @@ void predict_velocity(const Particles& p, const StepContext& c, double dt, const
     }
     Vec3 lap{};
     const bool log_law = friction && in_band[i] != 0;
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-      const auto j = c.list.index[q];
+    for (const std::uint32_t j : c.list.row(i)) {
       if (log_law && (p.kind[j] == Kind::Wall || p.kind[j] == Kind::Dummy)) continue;
       const Vec3 xij = p.position[i] - p.position[j];
       const double r2 = norm2(xij);
@@ -68,8 +66,7 @@ void velocity_divergence(const Particles& p, const std::vector<Vec3>& u_star, co
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
     double s = 0.0;
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-      const auto j = c.list.index[q];
+    for (const std::uint32_t j : c.list.row(i)) {
       if (!p.is_water(j)) continue;  // open-boundary particles bring their prescribed velocity in
       const Vec3 xij = p.position[i] - p.position[j];
       s += dot(u_star[j] - u_star[i], xij) * c.kernel.gradient_factor(norm(xij));

@@ -40,7 +40,7 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
   for (std::int64_t r = 0; r < rows; ++r) {
     const auto i = row_particle[r];
     std::int64_t k = 0;
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) k += unknown[c.list.index[q]] > r;
+    for (const std::uint32_t j : c.list.row(i)) k += unknown[j] > r;
     start[r + 1] = k;
   }
   for (std::int64_t r = 0; r < rows; ++r) start[r + 1] += start[r];
@@ -64,8 +64,7 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
     const auto i = row_particle[r];
     std::int64_t out = start[r];  // neighbours in list order, sorted below
     double diagonal_sum = 0.0, known = 0.0;
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-      const auto j = c.list.index[q];
+    for (const std::uint32_t j : c.list.row(i)) {
       double a = laplacian_weight(p.position[i] - p.position[j], c);
       if (p.is_water(j) && unknown[j] >= 0) a = static_cast<float>(a);  // as stored (see PoissonSystem)
       diagonal_sum += a;
@@ -123,8 +122,7 @@ void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unkno
   for (std::int64_t s = 0; s < N; ++s) {
     if (p.is_water(static_cast<std::size_t>(s))) continue;
     double wsum = 0.0, psum = 0.0;
-    for (std::int64_t q = c.list.begin(s); q < c.list.end(s); ++q) {
-      const auto f = c.list.index[q];
+    for (const std::uint32_t f : c.list.row(s)) {
       if (p.kind[f] != Kind::Fluid) continue;
       const double w = c.kernel.value(norm(p.position[s] - p.position[f]));
       wsum += w;

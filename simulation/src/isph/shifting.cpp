@@ -33,8 +33,7 @@ void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>
     du[i] = Vec3{};
     if (p.kind[i] != Kind::Fluid) continue;
     Vec3 grad_c{};  // ∇C_i = Σ_j V ∇W_ij over every neighbour (solids count as full)
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-      const auto j = c.list.index[q];
+    for (const std::uint32_t j : c.list.row(i)) {
       const Vec3 xij = x[i] - x[j];
       grad_c += c.kernel.gradient(xij, norm(xij));
     }
@@ -60,8 +59,7 @@ void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>
       drl = Vec3{m[0] * dr.x + m[3] * dr.y + m[6] * dr.z, m[1] * dr.x + m[4] * dr.y + m[7] * dr.z,
                  m[2] * dr.x + m[5] * dr.y + m[8] * dr.z};
     }
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-      const auto j = c.list.index[q];
+    for (const std::uint32_t j : c.list.row(i)) {
       const Vec3 xij = x[i] - x[j];
       dir_derivative += (u[j] - u[i]) * dot(c.kernel.gradient(xij, norm(xij)), drl);
     }

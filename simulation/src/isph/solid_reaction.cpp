@@ -21,8 +21,7 @@ void solid_reaction_forces(const Particles& p, const std::vector<double>& pressu
   for (std::int64_t s = 0; s < N; ++s) {
     if (p.kind[s] != Kind::Body) continue;
     Vec3 f{};
-    for (std::int64_t q = c.list.begin(s); q < c.list.end(s); ++q) {
-      const auto i = c.list.index[q];
+    for (const std::uint32_t i : c.list.row(s)) {
       if (p.kind[i] != Kind::Fluid) continue;
       const Vec3 xis = p.position[i] - p.position[s];
       const double r = norm(xis);

@@ -48,8 +48,7 @@ void wall_shear(const Particles& p, const StepContext& c, double dt, std::vector
     // The nearest wall particle gives the wall: its tangent plane lies Δx/2 beyond its centre.
     std::int64_t s = -1;
     double best = 1e300;
-    for (std::int64_t q = c.list.begin(i); q < c.list.end(i); ++q) {
-      const auto j = c.list.index[q];
+    for (const std::uint32_t j : c.list.row(i)) {
       if (p.kind[j] != Kind::Wall) continue;
       const double r2 = norm2(p.position[i] - p.position[j]);
       if (r2 < best) best = r2, s = j;

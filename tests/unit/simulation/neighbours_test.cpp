@@ -30,9 +30,13 @@ void expect_brute_force(int dim) {
     std::set<std::uint32_t> expected, found;
     for (std::size_t j = 0; j < x.size(); ++j)
       if (j != i && norm2(x[i] - x[j]) < radius * radius) expected.insert(static_cast<std::uint32_t>(j));
-    for (auto q = list.begin(i); q < list.end(i); ++q) found.insert(list.index[q]);
+    std::size_t count = 0;
+    for (const std::uint32_t j : list.row(i)) {
+      found.insert(j);
+      ++count;
+    }
     ASSERT_EQ(found, expected) << "particle " << i;
-    ASSERT_EQ(static_cast<std::size_t>(list.end(i) - list.begin(i)), found.size()) << "duplicates at " << i;
+    ASSERT_EQ(count, found.size()) << "duplicates at " << i;
     pairs += expected.size();
   }
   EXPECT_EQ(list.pairs(), pairs);
@@ -60,5 +64,22 @@ TEST(Neighbours, SameListTwice) {
   build_neighbour_list(x, g, 0.1, 2, a);
   build_neighbour_list(x, g, 0.1, 2, b);
   EXPECT_EQ(a.offset, b.offset);
-  EXPECT_EQ(a.index, b.index);
+  EXPECT_EQ(a.code, b.code);
+}
+
+// The rows decode to the indices in search order, with differences beyond 16 bits escaped: particles spread so
+// that neighbours in the list are far apart in index (every 40 000th particle sits next to particle 0's group).
+TEST(Neighbours, FarIndicesAreEscaped) {
+  std::vector<Vec3> x;
+  for (int k = 0; k < 100000; ++k) x.push_back({static_cast<double>(k % 40000 == 0 ? 0 : 10 + k), 0.0, 0.0});
+  const CellGrid g = build_cell_grid(x, 0.5, 2);
+  NeighbourList list;
+  build_neighbour_list(x, g, 0.5, 2, list);
+  std::vector<std::uint32_t> row0(list.row(0).begin(), list.row(0).end());
+  EXPECT_EQ(row0, (std::vector<std::uint32_t>{40000, 80000}));
+  std::vector<std::uint32_t> row2(list.row(80000).begin(), list.row(80000).end());
+  EXPECT_EQ(row2, (std::vector<std::uint32_t>{0, 40000}));
+  EXPECT_EQ(list.pairs(), 6u);
+  EXPECT_TRUE(list.row(5).empty());
+  EXPECT_EQ(list.code.size(), 3u * 7 + 1);  // three rows of a head, two escaped indices and two words; the trailing word
 }
