@@ -25,15 +25,14 @@ Mat3 bounded_inverse(const Mat3& m, int d, double floor) {
   if (d == 2 && minor1 > 0.0 && minor2 > 0.0) {
     const double det = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
     inv[0] = a(1, 1) / det;
-    inv[1] = -a(0, 1) / det;
-    inv[3] = -a(1, 0) / det;
+    inv[1] = -a(0, 1) / det;  // = inv[3]
     inv[4] = a(0, 0) / det;
     return inv;
   }
   if (d == 3 && minor1 > 0.0 && minor2 > 0.0 && b.determinant() > 0.0) {
     const Eigen::Matrix3d l = a.inverse();  // cofactors for a fixed-size 3×3
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) inv[3 * r + c] = l(r, c);
+      for (int c = r; c < 3; ++c) inv[3 * r + c] = l(r, c);  // the upper triangle (Mat3 is symmetric)
     return inv;
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(a);
@@ -41,7 +40,7 @@ Mat3 bounded_inverse(const Mat3& m, int d, double floor) {
   for (int k = 0; k < 3; ++k) lambda[k] = 1.0 / std::max(lambda[k], floor);
   const Eigen::Matrix3d l = es.eigenvectors() * lambda.asDiagonal() * es.eigenvectors().transpose();
   for (int r = 0; r < d; ++r)
-    for (int c = 0; c < d; ++c) inv[3 * r + c] = l(r, c);
+    for (int c = r; c < d; ++c) inv[3 * r + c] = l(r, c);
   return inv;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "inundate/simulation/isph/config.hpp"
+#include "inundate/simulation/isph/symmetric_matrix.hpp"
 #include "inundate/simulation/kernels.hpp"
 #include "inundate/simulation/neighbours.hpp"
 #include "inundate/simulation/particles.hpp"
@@ -38,7 +39,7 @@ double lattice_surface_asymmetry(const Kernel& kernel, double dx);
 void lattice_operator_scales(const Kernel& kernel, double dx, double eta2, double& gradient_scale,
                              double& laplacian_scale);
 
-using Mat3 = std::array<double, 9>;
+using Mat3 = SymmetricMatrix3;
 
 // One pass over every particle's neighbours at the step's positions (three passes before, one per quantity):
 //  - for fluid particles n_i = Σ_j W_ij, self included, over neighbours of every kind (other kinds get W(0):

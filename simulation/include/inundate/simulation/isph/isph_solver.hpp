@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "inundate/simulation/isph/config.hpp"
+#include "inundate/simulation/isph/symmetric_matrix.hpp"
 #include "inundate/simulation/kernels.hpp"
 #include "inundate/simulation/neighbours.hpp"
 #include "inundate/simulation/particles.hpp"
@@ -98,7 +99,7 @@ class IsphSolver {
   std::vector<Vec3> body_force_;
   // Kept between steps too, so that no step pays for fresh pages (at 10^6 particles the page faults of
   // these arrays took 0.3 s a step): the correction matrices, the new positions and pressures, the shifts' velocity steps.
-  std::vector<std::array<double, 9>> L_;
+  std::vector<isph::SymmetricMatrix3> L_;
   std::vector<Vec3> x_new_;
   std::vector<double> pressure_;
   std::vector<std::uint8_t> bad_;
