@@ -13,6 +13,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <vector>
 
@@ -212,23 +213,25 @@ class ConjugateGradient final : public PressureSolver {
     std::vector<std::int32_t> joined(static_cast<std::size_t>(n), -1);
     auto assign = [&](std::int64_t i, std::int32_t a) {
       aggregate_[i] = a;
-      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e)
-        if (joined[s.column[e]] < 0) joined[s.column[e]] = a;
+      s.for_each_upper(i, [&](std::int32_t j, float) {
+        if (joined[j] < 0) joined[j] = a;
+      });
     };
     std::int32_t nc = 0;
     for (std::int64_t i = 0; i < n; ++i) {
       if (aggregate_[i] >= 0 || joined[i] >= 0) continue;
       bool free = true;
-      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1] && free; ++e) free = aggregate_[s.column[e]] < 0;
+      s.for_each_upper(i, [&](std::int32_t j, float) { free = free && aggregate_[j] < 0; });
       if (!free) continue;
       assign(i, nc);
-      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e) assign(s.column[e], nc);
+      s.for_each_upper(i, [&](std::int32_t j, float) { assign(j, nc); });
       ++nc;
     }
     for (std::int64_t i = 0; i < n; ++i) {
       if (aggregate_[i] >= 0) continue;
-      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1] && aggregate_[i] < 0; ++e)
-        aggregate_[i] = aggregate_[s.column[e]];
+      s.for_each_upper(i, [&](std::int32_t j, float) {
+        if (aggregate_[i] < 0) aggregate_[i] = aggregate_[j];
+      });
       if (aggregate_[i] < 0) aggregate_[i] = joined[i] >= 0 ? joined[i] : nc++;
     }
     member_start_.assign(static_cast<std::size_t>(nc) + 1, 0);
@@ -254,8 +257,7 @@ class ConjugateGradient final : public PressureSolver {
       for (std::int64_t k = member_start_[a]; k < member_start_[a + 1]; ++k) {
         const std::int64_t i = member_[k];
         add(a, 0.5 * s.diagonal[i]);
-        for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e)
-          add(aggregate_[s.column[e]], static_cast<double>(s.value[e]));
+        s.for_each_upper(i, [&](std::int32_t j, float v) { add(aggregate_[j], static_cast<double>(v)); });
       }
       std::sort(touched.begin(), touched.end());
       for (std::int32_t b : touched) {
@@ -314,10 +316,10 @@ class IlutBiCGStab final : public PressureSolver {
     entries.reserve(static_cast<std::size_t>(s.nonzeros()));
     for (Eigen::Index i = 0; i < n; ++i) {
       entries.emplace_back(static_cast<std::int32_t>(i), static_cast<std::int32_t>(i), s.diagonal[i]);
-      for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e) {
-        entries.emplace_back(static_cast<std::int32_t>(i), s.column[e], static_cast<double>(s.value[e]));
-        entries.emplace_back(s.column[e], static_cast<std::int32_t>(i), static_cast<double>(s.value[e]));
-      }
+      s.for_each_upper(i, [&](std::int32_t j, float v) {
+        entries.emplace_back(static_cast<std::int32_t>(i), j, static_cast<double>(v));
+        entries.emplace_back(j, static_cast<std::int32_t>(i), static_cast<double>(v));
+      });
     }
     SpMat A(n, n);
     A.setFromTriplets(entries.begin(), entries.end());
@@ -360,25 +362,46 @@ void multiply(const PoissonSystem& s, const std::vector<double>& in, std::vector
 #pragma omp for schedule(dynamic, 1)
     for (std::int64_t b = 0; b < blocks; ++b) {
       const std::int64_t begin = b * kBlock, end = std::min(n, begin + kBlock);
-      std::int64_t reach = end;  // one past the largest column of the block
-      for (std::int64_t i = begin; i < end; ++i)
-        if (s.row_start[i + 1] > s.row_start[i]) reach = std::max<std::int64_t>(reach, s.column[s.row_start[i + 1] - 1] + 1);
+      // The spill grows to one past the largest column of the block as the rows reach further. Raw pointers, so
+      // that the stores to `out` do not make the compiler reload the vectors' bounds (this loop is the solve).
       std::vector<double>& mine = spill[static_cast<std::size_t>(b)];
-      mine.assign(static_cast<std::size_t>(reach - end), 0.0);
-      for (std::int64_t i = begin; i < end; ++i) out[i] = 0.0;
+      mine.assign(kBlock, 0.0);
+      double* spilled = mine.data();
+      std::size_t spill_size = mine.size();
+      const std::int32_t* row_start = s.row_start.data();
+      const std::uint16_t* step = s.step.data();
+      const float* value = s.value.data();
+      const double* x = in.data();
+      double* y = out.data();
+      for (std::int64_t i = begin; i < end; ++i) y[i] = 0.0;
       for (std::int64_t i = begin; i < end; ++i) {
-        const double xi = in[i];
+        const double xi = x[i];
         double a = s.diagonal[i] * xi;
-        for (std::int32_t e = s.row_start[i]; e < s.row_start[i + 1]; ++e) {
-          const std::int32_t j = s.column[e];
-          const double v = static_cast<double>(s.value[e]);
-          a += v * in[j];
-          if (j < end)
-            out[j] += v * xi;
-          else
-            mine[j - end] += v * xi;
+        std::int32_t j = static_cast<std::int32_t>(i);
+        const std::int32_t last = row_start[i + 1];
+        for (std::int32_t e = row_start[i]; e < last; ++e) {
+          const std::uint16_t d = step[e];
+          if (d == 0) [[unlikely]] {  // an escaped column (PoissonSystem)
+            j = std::bit_cast<std::int32_t>(value[e]);
+            ++e;
+          } else {
+            j += d;
+          }
+          const double v = static_cast<double>(value[e]);
+          a += v * x[j];
+          if (j < end) {
+            y[j] += v * xi;
+          } else {
+            const auto k = static_cast<std::size_t>(j - end);
+            if (k >= spill_size) [[unlikely]] {
+              mine.resize(std::max(k + 1, 2 * spill_size), 0.0);
+              spilled = mine.data();
+              spill_size = mine.size();
+            }
+            spilled[k] += v * xi;
+          }
         }
-        out[i] += a;
+        y[i] += a;
       }
     }
     // (the implicit barrier of the loop above: every spill is complete)

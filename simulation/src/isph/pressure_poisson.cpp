@@ -15,6 +15,22 @@ inline double laplacian_weight(const Vec3& xij, const StepContext& c) {
 }
 
 
+// Sorts a row's columns (and its values with them, when given) by insertion: the rows are short and nearly sorted
+// (the list follows the cells, and the particles are in cell order).
+void sort_rows_by_column(std::vector<std::int32_t>& column, std::vector<float>* value) {
+  for (std::size_t a = 1; a < column.size(); ++a) {
+    const std::int32_t col = column[a];
+    const float val = value ? (*value)[a] : 0.0f;
+    std::size_t b = a;
+    for (; b > 0 && column[b - 1] > col; --b) {
+      column[b] = column[b - 1];
+      if (value) (*value)[b] = (*value)[b - 1];
+    }
+    column[b] = col;
+    if (value) (*value)[b] = val;
+  }
+}
+
 }  // namespace
 
 void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
@@ -32,75 +48,84 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
   for (std::int64_t i = 0; i < N; ++i)
     if (unknown[i] >= 0) row_particle[unknown[i]] = i;
 
-  // Each row's stored length exactly (its unknown fluid neighbours with a later row: the system keeps the upper
-  // triangle), so that the rows are written in their final place: an upper bound (all neighbours) followed by
-  // compaction kept about 1.6 times the entries' memory.
+  // Each row's stored length exactly (its unknown fluid neighbours with a later row, sorted: the system keeps the
+  // upper triangle, escapes take two slots), so that the rows are written in their final place: an upper bound (all
+  // neighbours) followed by compaction kept about 1.6 times the entries' memory.
   std::vector<std::int64_t> start(static_cast<std::size_t>(rows) + 1, 0);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t r = 0; r < rows; ++r) {
-    const auto i = row_particle[r];
-    std::int64_t k = 0;
-    for (const std::uint32_t j : c.list.row(i)) k += unknown[j] > r;
-    start[r + 1] = k;
+  std::int64_t entries = 0;
+#pragma omp parallel reduction(+ : entries)
+  {
+    std::vector<std::int32_t> columns;
+#pragma omp for schedule(static)
+    for (std::int64_t r = 0; r < rows; ++r) {
+      std::int64_t count = 0, far = 0;
+      for (const std::uint32_t j : c.list.row(row_particle[r])) {
+        count += unknown[j] > r;
+        far += unknown[j] > r + PoissonSystem::kMaxStep;
+      }
+      entries += count;
+      if (far == 0) {  // no column more than a step from the row: no escapes
+        start[r + 1] = count;
+        continue;
+      }
+      columns.clear();
+      for (const std::uint32_t j : c.list.row(row_particle[r]))
+        if (unknown[j] > r) columns.push_back(unknown[j]);
+      sort_rows_by_column(columns, nullptr);
+      start[r + 1] = PoissonSystem::encoded_length(columns.data(), count, r);
+    }
   }
   for (std::int64_t r = 0; r < rows; ++r) start[r + 1] += start[r];
   if (start[rows] >= std::numeric_limits<std::int32_t>::max())
     throw std::runtime_error("pressure Poisson system: more than 2^31 nonzeros");
   // Filled in place of the previous step's matrix, so that two matrices never coexist in memory (cleared first:
   // a larger block is then taken without copying the old entries).
-  std::vector<std::int32_t>& column = s.column;
-  std::vector<float>& value = s.value;
-  column.clear();
-  value.clear();
-  column.resize(static_cast<std::size_t>(start[rows]));
-  value.resize(static_cast<std::size_t>(start[rows]));
+  s.step.clear();
+  s.value.clear();
+  s.step.resize(static_cast<std::size_t>(start[rows]));
+  s.value.resize(static_cast<std::size_t>(start[rows]));
+  s.upper_entries = entries;
   s.diagonal.resize(static_cast<std::size_t>(rows));
   s.rhs.assign(static_cast<std::size_t>(rows), 0.0);
 
   const double rho0 = c.config.density;
   const double alpha = c.config.alpha;
-#pragma omp parallel for schedule(static)
-  for (std::int64_t r = 0; r < rows; ++r) {
-    const auto i = row_particle[r];
-    std::int64_t out = start[r];  // neighbours in list order, sorted below
-    double diagonal_sum = 0.0, known = 0.0;
-    for (const std::uint32_t j : c.list.row(i)) {
-      double a = laplacian_weight(p.position[i] - p.position[j], c);
-      if (p.is_water(j) && unknown[j] >= 0) a = static_cast<float>(a);  // as stored (see PoissonSystem)
-      diagonal_sum += a;
-      if (p.kind[j] == Kind::Open) {
-        // An open-boundary particle: its pressure is prescribed (Dirichlet), A_ij (p_i − p_j) with p_j known.
-        known -= a * p.pressure[j];
-      } else if (p.kind[j] != Kind::Fluid) {
-        // A_ij (p_i − p_j) with p_j = p_i + ρ0 c_ij: a known term.
-        known -= a * solid_pressure_offset(p, static_cast<std::size_t>(i), j, u_star[i], dt, c.config);
-        diagonal_sum -= a;
-      } else if (unknown[j] < 0) {
-        known -= a * c.surface_pressure;  // a free-surface particle: p_j prescribed
-      } else if (unknown[j] > r) {  // the upper triangle; A_ji of an earlier row is the same float
-        column[out] = unknown[j];
-        value[out] = static_cast<float>(a);  // row scaled by −1: positive diagonal
-        ++out;
+#pragma omp parallel
+  {
+    std::vector<std::int32_t> columns;
+    std::vector<float> values;
+#pragma omp for schedule(static)
+    for (std::int64_t r = 0; r < rows; ++r) {
+      const auto i = row_particle[r];
+      columns.clear();
+      values.clear();
+      double diagonal_sum = 0.0, known = 0.0;
+      for (const std::uint32_t j : c.list.row(i)) {
+        double a = laplacian_weight(p.position[i] - p.position[j], c);
+        if (p.is_water(j) && unknown[j] >= 0) a = static_cast<float>(a);  // as stored (see PoissonSystem)
+        diagonal_sum += a;
+        if (p.kind[j] == Kind::Open) {
+          // An open-boundary particle: its pressure is prescribed (Dirichlet), A_ij (p_i − p_j) with p_j known.
+          known -= a * p.pressure[j];
+        } else if (p.kind[j] != Kind::Fluid) {
+          // A_ij (p_i − p_j) with p_j = p_i + ρ0 c_ij: a known term.
+          known -= a * solid_pressure_offset(p, static_cast<std::size_t>(i), j, u_star[i], dt, c.config);
+          diagonal_sum -= a;
+        } else if (unknown[j] < 0) {
+          known -= a * c.surface_pressure;  // a free-surface particle: p_j prescribed
+        } else if (unknown[j] > r) {  // the upper triangle; A_ji of an earlier row is the same float
+          columns.push_back(unknown[j]);
+          values.push_back(static_cast<float>(a));  // row scaled by −1: positive diagonal
+        }
       }
-    }
-    s.diagonal[r] = -diagonal_sum;
-    // Every unknown fluid particle, those just below the surface included: if the free-surface row lifts
-    // off, the density deficit of the row below lowers its pressure and pulls the surface back.
-    const double rho_n = rho0 * n[i] / c.n0;
-    const double source = (rho0 + alpha * rho_n) / dt * div[i] + alpha * (rho0 - rho_n) / (dt * dt);
-    s.rhs[r] = -(source - known);
-    // Sort the row by column (insertion sort: rows are short and nearly sorted).
-    for (std::int64_t a = start[r] + 1; a < out; ++a) {
-      const std::int32_t col = column[a];
-      const float val = value[a];
-      std::int64_t b = a - 1;
-      while (b >= start[r] && column[b] > col) {
-        column[b + 1] = column[b];
-        value[b + 1] = value[b];
-        --b;
-      }
-      column[b + 1] = col;
-      value[b + 1] = val;
+      s.diagonal[r] = -diagonal_sum;
+      // Every unknown fluid particle, those just below the surface included: if the free-surface row lifts
+      // off, the density deficit of the row below lowers its pressure and pulls the surface back.
+      const double rho_n = rho0 * n[i] / c.n0;
+      const double source = (rho0 + alpha * rho_n) / dt * div[i] + alpha * (rho0 - rho_n) / (dt * dt);
+      s.rhs[r] = -(source - known);
+      sort_rows_by_column(columns, &values);
+      s.encode_row(columns.data(), values.data(), static_cast<std::int64_t>(columns.size()), r, start[r]);
     }
   }
   s.row_start.resize(static_cast<std::size_t>(rows) + 1);

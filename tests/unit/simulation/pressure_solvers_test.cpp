@@ -16,20 +16,19 @@ namespace {
 PoissonSystem grid_laplacian(int m) {
   PoissonSystem s;
   const auto id = [m](int i, int j) { return static_cast<std::int32_t>(j * m + i); };
-  s.row_start.push_back(0);
   for (int j = 0; j < m; ++j)
     for (int i = 0; i < m; ++i) {
+      std::vector<std::int32_t> columns;
+      std::vector<float> values;
       const int di[4] = {-1, 1, 0, 0}, dj[4] = {0, 0, -1, 1};
       for (int k : {2, 0, 1, 3}) {  // columns in increasing order: (i, j−1), (i−1, j), (i+1, j), (i, j+1)
         const int a = i + di[k], b = j + dj[k];
         if (a < 0 || b < 0 || a >= m || b >= m || id(a, b) < id(i, j)) continue;  // the upper triangle
-        s.column.push_back(id(a, b));
-        s.value.push_back(-1.0f);
+        columns.push_back(id(a, b));
+        values.push_back(-1.0f);
       }
-      s.row_start.push_back(static_cast<std::int32_t>(s.column.size()));
-      s.diagonal.push_back(4.0);
       const double x = (i + 0.5) / m, y = (j + 0.5) / m;
-      s.rhs.push_back(std::sin(M_PI * x) * std::sin(M_PI * y) + 0.3 * x);
+      s.append_row(columns, values, 4.0, std::sin(M_PI * x) * std::sin(M_PI * y) + 0.3 * x);
     }
   return s;
 }
@@ -62,4 +61,35 @@ TEST(PressureSolvers, AllReachTheSameSolutionAndTwoLevelNeedsFarFewerIterations)
     EXPECT_LT(worst, 1e-7 * scale) << solver->name();
     if (type == PressureSolverType::TwoLevelConjugateGradient) EXPECT_LT(2 * r.iterations, jacobi_iterations);
   }
+}
+
+// Columns more than 65535 past the one before them are escaped (two slots); the product and the row walk see the
+// same matrix as a dense evaluation.
+TEST(PressureSolvers, FarColumnsAreEscapedAndMultiplyExactly) {
+  const std::int32_t n = 140000;
+  PoissonSystem s;
+  for (std::int32_t i = 0; i < n; ++i) {
+    std::vector<std::int32_t> columns;
+    std::vector<float> values;
+    if (i == 0) columns = {1, 70000, 139999}, values = {-0.5f, -0.25f, -0.125f};
+    if (i == 5) columns = {100000}, values = {-1.0f};
+    s.append_row(columns, values, 2.0, 1.0);
+  }
+  EXPECT_EQ(s.upper_entries, 4);
+  EXPECT_EQ(s.row_start[1], 5);  // 1 + 2 + 2 slots
+  std::vector<std::int32_t> seen;
+  s.for_each_upper(0, [&](std::int32_t j, float) { seen.push_back(j); });
+  EXPECT_EQ(seen, (std::vector<std::int32_t>{1, 70000, 139999}));
+  std::vector<double> in(n), out;
+  for (std::int32_t i = 0; i < n; ++i) in[i] = 1.0 + 1e-3 * i;
+  multiply(s, in, out);
+  std::vector<double> expected(n);
+  for (std::int32_t i = 0; i < n; ++i) expected[i] = 2.0 * in[i];
+  const std::int32_t cols[4] = {1, 70000, 139999, 100000}, rows[4] = {0, 0, 0, 5};
+  const double vals[4] = {-0.5, -0.25, -0.125, -1.0};
+  for (int k = 0; k < 4; ++k) {
+    expected[rows[k]] += vals[k] * in[cols[k]];
+    expected[cols[k]] += vals[k] * in[rows[k]];
+  }
+  for (std::int32_t i = 0; i < n; ++i) ASSERT_DOUBLE_EQ(out[i], expected[i]) << "row " << i;
 }

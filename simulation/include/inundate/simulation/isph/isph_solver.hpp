@@ -66,6 +66,8 @@ class IsphSolver {
   // Neighbour list of the particle positions at the start of the last step (for gauges); dummy particles have
   // empty rows (they appear in their neighbours' rows).
   const NeighbourList& neighbours() const { return list_; }
+  // The pressure Poisson system of the last step (rows: the unknown fluid particles in particle order).
+  const PoissonSystem& pressure_system() const { return system_; }
   // Fluid particles flagged free surface in the last step (1/0 per particle).
   const std::vector<std::uint8_t>& free_surface() const { return surface_; }
   // Force of the fluid on each Kind::Body particle in the last step (N; per metre in 2D), zero for the
