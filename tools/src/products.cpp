@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -16,6 +17,8 @@
 #include "case_json.hpp"
 #include "inundate/simulation/io/case_file.hpp"
 #include "inundate/simulation/io/checkpoint.hpp"
+#include "inundate/tools/building_impacts.hpp"
+#include "inundate/tools/gauge_log.hpp"
 #include "inundate/tools/run_summary.hpp"
 
 namespace inundate::tools {
@@ -362,11 +365,14 @@ void write_exposure(const fs::path& csv, const fs::path& geojson, const ProductI
     for (const auto& [k, v] : b.attributes) keys.insert(k);
   std::string text = "id";
   for (const auto& k : keys) text += "," + csv_quote(k);
-  text += ",depth_max_around,momentum_flux_max_around\n";
+  const bool debris = in.debris_force_max.size() == in.buildings.size() && !in.buildings.empty();
+  text += ",depth_max_around,momentum_flux_max_around";
+  text += debris ? ",debris_force_max,debris_impulse\n" : "\n";
   const bool crs = !in.crs_wkt.empty();
   const double ox = crs ? in.origin[0] : 0.0, oy = crs ? in.origin[1] : 0.0;
   json features = json::array();
-  for (const auto& b : in.buildings) {
+  for (std::size_t index = 0; index < in.buildings.size(); ++index) {
+    const geometry::BuildingRecord& b = in.buildings[index];
     const Exposure e = exposure_of(b, in.maps);
     text += csv_quote(b.id);
     json properties = {{"id", b.id}};
@@ -375,9 +381,15 @@ void write_exposure(const fs::path& csv, const fs::path& geojson, const ProductI
       text += "," + (it == b.attributes.end() ? std::string() : csv_quote(it->second));
       if (it != b.attributes.end()) properties[k] = it->second;
     }
-    text += "," + num(e.depth) + "," + num(e.flux) + "\n";
+    text += "," + num(e.depth) + "," + num(e.flux);
     properties["depth_max_around"] = e.depth;
     properties["momentum_flux_max_around"] = e.flux;
+    if (debris) {
+      text += "," + num(in.debris_force_max[index]) + "," + num(in.debris_impulse[index]);
+      properties["debris_force_max"] = in.debris_force_max[index];
+      properties["debris_impulse"] = in.debris_impulse[index];
+    }
+    text += "\n";
     features.push_back({{"type", "Feature"}, {"properties", properties}, {"geometry", footprint_geometry(b, ox, oy)}});
   }
   json collection = {{"type", "FeatureCollection"}, {"name", "exposure"}, {"features", features}};
@@ -443,6 +455,29 @@ std::vector<fs::path> write_products(const fs::path& dir, const ProductInputs& i
   return written;
 }
 
+void read_impact_totals(const fs::path& impacts_csv, std::size_t building_count, ProductInputs& in) {
+  in.debris_force_max.clear();
+  in.debris_impulse.clear();
+  if (!fs::exists(impacts_csv)) return;
+  const GaugeTable t = read_gauge_table(impacts_csv);
+  if (t.names != impact_columns())
+    throw std::runtime_error(impacts_csv.string() + ": expected the columns time," + "building,body,fx,fy,fz,impulse");
+  in.debris_force_max.assign(building_count, 0.0);
+  in.debris_impulse.assign(building_count, 0.0);
+  // The rows of one step share its time: the bodies' forces on a building add up before the largest is taken.
+  std::map<std::pair<double, std::size_t>, sim::Vec3> per_step;
+  for (const auto& row : t.rows) {
+    const double b = row[1];
+    if (!(b >= 0.0) || b >= static_cast<double>(building_count) || b != std::floor(b))
+      throw std::runtime_error(impacts_csv.string() + ": a row at time " + num(row[0]) + " names building " + num(b) +
+                               ", but the case has " + std::to_string(building_count) + " buildings");
+    const auto k = static_cast<std::size_t>(b);
+    per_step[{row[0], k}] += sim::Vec3{row[3], row[4], row[5]};
+    in.debris_impulse[k] += row[6];
+  }
+  for (const auto& [key, f] : per_step) in.debris_force_max[key.second] = std::max(in.debris_force_max[key.second], sim::norm(f));
+}
+
 ProductInputs read_product_inputs(const fs::path& run_dir) {
   const fs::path case_path = run_dir / "case.h5", checkpoint = run_dir / "checkpoint.h5";
   if (!fs::exists(case_path)) throw std::runtime_error("no case.h5 in " + run_dir.string());
@@ -458,6 +493,7 @@ ProductInputs read_product_inputs(const fs::path& run_dir) {
   in.crs_wkt = data.crs_wkt;
   in.origin = data.origin;
   in.buildings = buildings_from_json(data.buildings_json);
+  read_impact_totals(run_dir / "impacts.csv", in.buildings.size(), in);
   return in;
 }
 

@@ -15,6 +15,7 @@
 #include "inundate/geometry/seed_particles.hpp"
 #include "inundate/geometry/surface_mesh.hpp"
 #include "inundate/tools/build_case.hpp"
+#include "inundate/tools/building_impacts.hpp"
 #include "inundate/tools/debris_setup.hpp"
 #include "mesh_files.hpp"
 #include "inundate/scenarios/scenario_loader.hpp"
@@ -78,11 +79,12 @@ struct OutputPaths {
         checkpoint(d / "checkpoint.h5"),
         gauges(d / "gauges.csv"),
         bodies(d / "bodies.csv"),
+        impacts(d / "impacts.csv"),
         steps(d / "steps.csv"),
         summary(d / "summary.json"),
         failure_particles(d / "failure_particles.h5"),
         failure_state(d / "failure_state.h5") {}
-  fs::path dir, resolved, run_h5, checkpoint, gauges, bodies, steps, summary, failure_particles, failure_state;
+  fs::path dir, resolved, run_h5, checkpoint, gauges, bodies, impacts, steps, summary, failure_particles, failure_state;
 };
 
 enum class Status { Completed, Failed, Interrupted };
@@ -169,6 +171,14 @@ class Run {
   sim::CoupledStepReport body_step_;  // of the last coupled step (fluid force, contact impulse per body)
   std::optional<sim::io::BodiesCheckpoint> resume_bodies_;  // the bodies at resume_point_
   GaugeLog bodies_log_;  // bodies.csv
+  // impacts.csv: debris against buildings (3D scenes with both), every step with a contact.
+  std::optional<BuildingLocator> buildings_hit_;
+  GaugeLog impacts_log_;
+  void record_impacts(double dt);
+  void flush_body_logs() {
+    if (!debris_.empty()) bodies_log_.flush();
+    if (buildings_hit_) impacts_log_.flush();
+  }
   GaugeLog steps_;  // steps.csv: one row per step (time step, PPE iterations and residual, volume error)
   double last_snapshot_time_ = kNaN;
   double dt_floor_ = 0.0;  // kCollapseFraction of the body-force limit; 0 without gravity
@@ -279,6 +289,8 @@ void Run::seed_and_build_solver() {
   debris_ = make_debris_setup(scenario_, particles_);
   if (!debris_.empty()) {
     sim::update_body_particles(debris_.system->bodies(), debris_.frames, particles_);
+    // Contact points lie midway between the surfaces, within a spacing of the buildings' outer faces.
+    if (scenario_.dimension == 3 && !seed_.buildings.empty()) buildings_hit_.emplace(seed_.buildings, 2.0 * scenario_.dx);
   }
 }
 
@@ -325,6 +337,13 @@ void Run::sample_bodies() {
                                      r.velocity.z, r.angular_velocity.x, r.angular_velocity.y, r.angular_velocity.z,
                                      f.x, f.y, f.z, j.x, j.y, j.z});
   }
+}
+
+void Run::record_impacts(double dt) {
+  if (!buildings_hit_) return;
+  for (const BuildingImpact& hit : building_impacts(*debris_.system, *buildings_hit_, dt))
+    impacts_log_.append(state_.time, {static_cast<double>(hit.building), static_cast<double>(hit.body), hit.force.x,
+                                      hit.force.y, hit.force.z, hit.impulse});
 }
 
 // bodies/bodies_NNNNNN.ply (+ .obj): every body's outline at its pose, one mesh per snapshot.
@@ -376,6 +395,7 @@ void Run::start_fresh() {
     bodies_log_ = GaugeLog::create(paths_.bodies, body_columns());
     sample_bodies();
   }
+  if (buildings_hit_) impacts_log_ = GaugeLog::create(paths_.impacts, impact_columns());
   // No step yet, so no neighbour list from the solver: build one of the initial positions.
   const double support = solver_->kernel().support();
   sim::NeighbourList list;
@@ -464,6 +484,11 @@ void Run::start_resumed() {
       std::size_t bodies_dropped = 0;
       bodies_log_ = GaugeLog::resume(paths_.bodies, body_columns(), state_.time, bodies_created, bodies_dropped);
     }
+    if (buildings_hit_) {
+      bool impacts_created = false;
+      std::size_t impacts_dropped = 0;
+      impacts_log_ = GaugeLog::resume(paths_.impacts, impact_columns(), state_.time, impacts_created, impacts_dropped);
+    }
     outputs_started_ = true;
     snapshots_.emplace(paths_.run_h5, state_.snapshot_count);
     write_file_atomically(paths_.resolved, scenarios::to_yaml(scenario_));
@@ -541,6 +566,7 @@ Status Run::advance() {
                                 static_cast<double>(report.ppe_unknowns), static_cast<double>(report.free_surface),
                                 report.volume_error_mean, report.volume_error, report.max_speed,
                                 report.interior_volume_error, static_cast<double>(report.collided)});
+    record_impacts(dt);
 
     {
       ScopedTimer timer(state_.stats.times.output);
@@ -556,7 +582,7 @@ Status Run::advance() {
       if (!ending && ci > 0 && state_.step % ci == 0) {
         gauges_.flush();
         steps_.flush();
-        if (!debris_.empty()) bodies_log_.flush();
+        flush_body_logs();
         checkpoint_now(paths_.checkpoint);
       }
     }
@@ -604,7 +630,7 @@ void Run::finish_completed() {
   if (!(last_snapshot_time_ == state_.time)) write_snapshot();
   gauges_.flush();
   steps_.flush();
-  if (!debris_.empty()) bodies_log_.flush();
+  flush_body_logs();
   checkpoint_before_landing();
   write_run_products();
 }
@@ -636,7 +662,11 @@ void Run::update_maps() {
 // Products are outputs like the others, but a failure to write them does not undo the run: a warning.
 void Run::write_run_products() {
   try {
-    ProductInputs inputs{maps_.state(), seed_.crs_wkt, seed_.origin, seed_.buildings};
+    ProductInputs inputs{maps_.state(), seed_.crs_wkt, seed_.origin, seed_.buildings, {}, {}};
+    if (buildings_hit_) {
+      impacts_log_.flush();
+      read_impact_totals(paths_.impacts, seed_.buildings.size(), inputs);
+    }
     const std::vector<fs::path> files = write_products(paths_.dir, inputs);
     std::string names;
     for (const fs::path& f : files) names += (names.empty() ? "" : ", ") + f.filename().string();
@@ -651,7 +681,7 @@ void Run::finish_interrupted() {
     ScopedTimer timer(state_.stats.times.output);
     gauges_.flush();
     steps_.flush();
-    if (!debris_.empty()) bodies_log_.flush();
+    flush_body_logs();
     checkpoint_before_landing();
     write_run_products();
   }
@@ -697,7 +727,7 @@ void Run::finish_failed(const sim::SimulationFailure& failure) {
     try {
       gauges_.flush();
       steps_.flush();
-      if (!debris_.empty()) bodies_log_.flush();
+      flush_body_logs();
     } catch (const std::exception& e) {
       files += "; " + std::string(e.what());
     }

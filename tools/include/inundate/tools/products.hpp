@@ -5,7 +5,8 @@
 //       row 0 north; without a CRS a local-frame geotransform and no CRS), a PNG quicklook of each (colour
 //       ramp, a colour bar with its min and max drawn in a 5x7 pixel font and also stored as PNG text
 //       metadata legend_min / legend_max / units, building outlines in black); with buildings also
-//       exposure.csv and exposure.geojson (per building: depth_max_around, momentum_flux_max_around).
+//       exposure.csv and exposure.geojson (per building: depth_max_around, momentum_flux_max_around, and with
+//       debris the largest force of debris on the building and the impulse it received, from impacts.csv).
 //   2D: profiles.csv (x, ground, depth_max, speed_max, momentum_flux_max, arrival_time, duration).
 // `inundate products RUN_DIR` makes them again from RUN_DIR/case.h5 and RUN_DIR/checkpoint.h5.
 #include <array>
@@ -26,7 +27,14 @@ struct ProductInputs {
   std::string crs_wkt;                 // "" for analytic scenes
   std::array<double, 2> origin{0, 0};  // the local origin in CRS coordinates
   std::vector<geometry::BuildingRecord> buildings;
+  // Per building (empty: no debris in the run): the largest total force of the debris on it in one step (N) and
+  // the sum of the impulses' magnitudes it received (N s), from impacts.csv.
+  std::vector<double> debris_force_max, debris_impulse;
 };
+
+// The two debris figures above from a run's impacts.csv (building_impacts.hpp); a missing file gives empty vectors.
+// Throws std::runtime_error naming the file for a row that names a building outside [0, building_count).
+void read_impact_totals(const std::filesystem::path& impacts_csv, std::size_t building_count, ProductInputs& inputs);
 
 // The maps a run of `scenario` keeps over its seeded case (outputs.maps; README, Outputs).
 sim::fields::MaxFields make_max_fields(const scenarios::Scenario& scenario, const geometry::SeedResult& seed);
