@@ -3,7 +3,7 @@
 namespace inundate::sim::isph {
 
 std::int64_t collide_close_pairs(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u, const StepContext& c,
-                                 double dt, std::vector<Vec3>& du) {
+                                 double dt, std::vector<Vec3f>& du) {
   const auto N = static_cast<std::int64_t>(p.size());
   const double reach = c.config.collision_distance * c.config.dx;
   const double reach2 = reach * reach;
@@ -12,7 +12,7 @@ std::int64_t collide_close_pairs(const Particles& p, std::vector<Vec3>& x, std::
   std::int64_t collided = 0;
 #pragma omp parallel for schedule(dynamic, 1024) reduction(+ : collided)
   for (std::int64_t i = 0; i < N; ++i) {
-    du[i] = Vec3{};
+    du[i] = Vec3f{};
     if (p.kind[i] != Kind::Fluid) continue;
     Vec3 d{};
     for (const std::uint32_t j : c.list.row(i)) {
@@ -24,14 +24,15 @@ std::int64_t collide_close_pairs(const Particles& p, std::vector<Vec3>& x, std::
       if (approach >= 0.0) continue;
       d -= xij * (share * approach / r2);
     }
-    du[i] = d;
+    du[i] = Vec3f(d);
     collided += (d.x != 0.0 || d.y != 0.0 || d.z != 0.0);
   }
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
-    u[i] += du[i];
-    x[i] += du[i] * dt;
+    const Vec3 d = du[i].to_vec3();
+    u[i] += d;
+    x[i] += d * dt;
   }
   return collided;
 }

@@ -2,11 +2,11 @@
 
 namespace inundate::sim::isph {
 
-void pressure_gradient(const Particles& p, const std::vector<double>& pressure, const std::vector<Mat3>& L,
-                       const std::vector<std::uint8_t>& surface, bool corrected_interior,
-                       const std::vector<Vec3>& u_star, double dt, const StepContext& c, std::vector<Vec3>& grad) {
+void apply_pressure_gradient(const Particles& p, const std::vector<double>& pressure, const std::vector<Mat3>& L,
+                             const std::vector<std::uint8_t>& surface, bool corrected_interior, double dt,
+                             const StepContext& c, std::vector<Vec3>& u) {
   const auto N = static_cast<std::int64_t>(p.size());
-  grad.assign(p.size(), Vec3{});
+  const double scale = dt / c.config.density;
   // The symmetric form p_j + p_i is consistent at the free surface only with p = 0 there: it takes the pressures
   // relative to the surface particles' value.
   const double surface_pair = 2.0 * c.surface_pressure;
@@ -22,7 +22,7 @@ void pressure_gradient(const Particles& p, const std::vector<double>& pressure, 
       const double f = c.kernel.gradient_factor(norm(xij));
       const double pj = p.is_water(j)
                             ? pressure[j]  // fluid, or an open-boundary particle's prescribed (Dirichlet) pressure
-                            : pi + solid_pressure_offset(p, static_cast<std::size_t>(i), j, u_star[i], dt, c.config);
+                            : pi + solid_pressure_offset(p, static_cast<std::size_t>(i), j, u[i], dt, c.config);
       s += xij * (f * (corrected_interior ? pj - pi : pj + pi - surface_pair));
     }
     s *= c.volume;
@@ -32,7 +32,7 @@ void pressure_gradient(const Particles& p, const std::vector<double>& pressure, 
       s = Vec3{m[0] * s.x + m[1] * s.y + m[2] * s.z, m[3] * s.x + m[4] * s.y + m[5] * s.z,
                m[6] * s.x + m[7] * s.y + m[8] * s.z};
     }
-    grad[i] = s;
+    u[i] -= s * scale;  // after the loop: the offsets above read u*_i
   }
 }
 

@@ -147,28 +147,21 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
 
   std::vector<double>& pressure = pressure_;
   isph::scatter_pressure(p, unknown_, solution_, u_star_, c, dt, pressure);
-  isph::pressure_gradient(p, pressure, L, surface_, corrected, u_star_, dt, c, grad_p_);
   // Before the fluid velocities and positions change: the reaction of the same pair terms on body particles.
   if (p.count(Kind::Body) > 0)
     isph::solid_reaction_forces(p, pressure, L, surface_, corrected, u_star_, eddy_viscosity_, dt, c, body_force_);
   else
     std::vector<Vec3>().swap(body_force_);  // none: no memory for it
 
-  // Corrector (Asai et al. 2012, step 3): uⁿ⁺¹ = u* − (Δt/ρ0) ∇pⁿ⁺¹, xⁿ⁺¹ = xⁿ + Δt uⁿ⁺¹.
+  // Corrector (Asai et al. 2012, step 3): uⁿ⁺¹ = u* − (Δt/ρ0) ∇pⁿ⁺¹ (in place of u*), xⁿ⁺¹ = xⁿ + Δt uⁿ⁺¹.
+  std::vector<Vec3>& u_new = u_star_;
+  isph::apply_pressure_gradient(p, pressure, L, surface_, corrected, dt, c, u_new);
   std::vector<Vec3>& x_new = x_new_;
   x_new.resize(p.size());
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < N; ++i) x_new[i] = p.position[i];
-  std::vector<Vec3>& u_new = u_star_;
-  const double scale = dt / config_.density;
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < N; ++i) {
-    if (p.kind[i] != Kind::Fluid) continue;
-    u_new[i] -= grad_p_[i] * scale;
-    x_new[i] += u_new[i] * dt;
-  }
-  if (config_.shifting) isph::shift_particles(p, x_new, u_new, surface_, Lp, c, dt, grad_p_, shift_du_);  // ∇p is spent
-  if (config_.collision_distance > 0.0) report.collided = isph::collide_close_pairs(p, x_new, u_new, c, dt, grad_p_);
+  for (std::int64_t i = 0; i < N; ++i) x_new[i] = p.kind[i] == Kind::Fluid ? p.position[i] + u_new[i] * dt : p.position[i];
+  if (config_.shifting) isph::shift_particles(p, x_new, u_new, surface_, Lp, c, dt, shift_, shift_du_);
+  if (config_.collision_distance > 0.0) report.collided = isph::collide_close_pairs(p, x_new, u_new, c, dt, shift_du_);
   if (constraint_) constraint_(p, x_new, u_new);
 
   // Failure checks before anything is committed.

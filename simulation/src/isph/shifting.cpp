@@ -16,7 +16,7 @@ double shifting_flow_factor(const Particles& p, const std::vector<Vec3>& u, doub
 
 void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u,
                      const std::vector<std::uint8_t>& surface, const std::vector<Mat3>* L, const StepContext& c,
-                     double dt, std::vector<Vec3>& shift, std::vector<Vec3>& du) {
+                     double dt, std::vector<Vec3f>& shift, std::vector<Vec3f>& du) {
   const auto N = static_cast<std::int64_t>(p.size());
   const double h = c.kernel.h();
   const double scale = c.config.shifting_scaled_by_flow ? shifting_flow_factor(p, u, dt, c) : 1.0;
@@ -29,8 +29,8 @@ void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>
   // Taylor step of its velocity, both at the unshifted positions; applied to every particle afterwards.
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
-    shift[i] = Vec3{};
-    du[i] = Vec3{};
+    shift[i] = Vec3f{};
+    du[i] = Vec3f{};
     if (p.kind[i] != Kind::Fluid) continue;
     Vec3 grad_c{};  // ∇C_i = Σ_j V ∇W_ij over every neighbour (solids count as full)
     for (const std::uint32_t j : c.list.row(i)) {
@@ -49,7 +49,7 @@ void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>
     }
     const double len = norm(dr);
     if (len > max_shift) dr *= max_shift / len;
-    shift[i] = dr;
+    shift[i] = Vec3f(dr);
     if (dr.x == 0.0 && dr.y == 0.0 && dr.z == 0.0) continue;
     // Taylor step of the velocity, u' = u + (δr·∇)u: Σ_j V (u_j − u_i) (∇W_ij·δr), with ∇u at the unshifted positions.
     Vec3 dir_derivative{};
@@ -63,13 +63,13 @@ void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>
       const Vec3 xij = x[i] - x[j];
       dir_derivative += (u[j] - u[i]) * dot(c.kernel.gradient(xij, norm(xij)), drl);
     }
-    du[i] = dir_derivative * c.volume;
+    du[i] = Vec3f(dir_derivative * c.volume);
   }
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
-    x[i] += shift[i];
-    u[i] += du[i];
+    x[i] += shift[i].to_vec3();
+    u[i] += du[i].to_vec3();
   }
 }
 

@@ -128,10 +128,12 @@ void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unkno
 // The symmetric form takes the pressures relative to the free-surface value (config.surface_pressure), with which
 // it is consistent. Free-surface particles (where both forms then agree) always get L_i: their support is
 // truncated, and uncorrected they would feel about half the hydrostatic gradient and sink into the layer below.
-// Solid neighbours take their mirror value p_i + ρ0 c_is (solid_pressure_offset).
-void pressure_gradient(const Particles& p, const std::vector<double>& pressure, const std::vector<Mat3>& L,
-                       const std::vector<std::uint8_t>& surface, bool corrected_interior,
-                       const std::vector<Vec3>& u_star, double dt, const StepContext& c, std::vector<Vec3>& grad);
+// Solid neighbours take their mirror value p_i + ρ0 c_is (solid_pressure_offset), with the particle's own u*.
+// Applied at once (Asai et al. 2012, step 3): u ← u* − (Δt/ρ0) ∇pⁿ⁺¹ for the fluid particles, `u` holding u* on
+// entry (each particle reads only its own u*, so the update is in place and no array holds ∇p).
+void apply_pressure_gradient(const Particles& p, const std::vector<double>& pressure, const std::vector<Mat3>& L,
+                             const std::vector<std::uint8_t>& surface, bool corrected_interior, double dt,
+                             const StepContext& c, std::vector<Vec3>& u);
 
 // Fluid → body: the reaction on every Kind::Body particle s of the pair forces it exerts on its fluid
 // neighbours in this step's momentum equation, F_s = −Σ_i (force of s on i) = Σ_i [V g_is − ρ0 V A_is ν_is (u_i − u_s)],
@@ -152,10 +154,10 @@ void solid_reaction_forces(const Particles& p, const std::vector<double>& pressu
 // constant form keeps shifting the particles off the lattice that the pressure holds them on: a still tank
 // (2D, 20 layers) reaches 3.8e-3 m/s by 3 s, 0.36 m/s by 5 s and leaves the tank at 8.5 s (measured
 // 2026-12-17); scaled, it stays under 1.7e-3 m/s for 14 s.
-// `shift` and `du` are work arrays (kept by the caller between steps).
+// `shift` and `du` are work arrays (kept by the caller between steps; in single precision: see Vec3f).
 void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u,
                      const std::vector<std::uint8_t>& surface, const std::vector<Mat3>* L, const StepContext& c,
-                     double dt, std::vector<Vec3>& shift, std::vector<Vec3>& du);
+                     double dt, std::vector<Vec3f>& shift, std::vector<Vec3f>& du);
 
 // min(1, |u|max Δt / (ε cfl h)) over the fluid particles, ε = kShiftingRestFraction: full strength once the
 // fastest particle covers ε of the CFL distance in a step, fading to none as the water comes to rest. With
@@ -173,6 +175,6 @@ double shifting_flow_factor(const Particles& p, const std::vector<Vec3>& u, doub
 // `du` is a work array. Returns the number of fluid particles that collided.
 inline constexpr double kCollisionRestitution = 0.2;
 std::int64_t collide_close_pairs(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u, const StepContext& c,
-                                 double dt, std::vector<Vec3>& du);
+                                 double dt, std::vector<Vec3f>& du);
 
 }  // namespace inundate::sim::isph

@@ -28,4 +28,14 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 constexpr double norm2(const Vec3& a) { return dot(a, a); }
 
+// A vector in single precision, for small per-particle increments kept only within a step (the shifts and their
+// velocity steps): half the memory of a Vec3, and a relative rounding of 6e-8 of an increment, not of a position.
+struct Vec3f {
+  float x = 0.0f, y = 0.0f, z = 0.0f;
+  constexpr Vec3f() = default;
+  constexpr explicit Vec3f(const Vec3& v)
+      : x(static_cast<float>(v.x)), y(static_cast<float>(v.y)), z(static_cast<float>(v.z)) {}
+  constexpr Vec3 to_vec3() const { return {x, y, z}; }
+};
+
 }  // namespace inundate::sim

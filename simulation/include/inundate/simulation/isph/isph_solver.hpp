@@ -94,7 +94,6 @@ class IsphSolver {
   std::vector<double> divergence_;
   std::vector<std::int32_t> unknown_;
   std::vector<double> solution_;
-  std::vector<Vec3> grad_p_;
   std::vector<double> eddy_viscosity_;
   std::vector<Vec3> wall_accel_;        // log-law bed friction (config.wall_function), else empty
   std::vector<std::uint8_t> in_band_;
@@ -105,7 +104,7 @@ class IsphSolver {
   std::vector<Vec3> x_new_;
   std::vector<double> pressure_;
   std::vector<std::uint8_t> bad_;
-  std::vector<Vec3> shift_du_;  // the shifts themselves go into grad_p_, spent by then
+  std::vector<Vec3f> shift_, shift_du_;  // the shifts and their velocity steps (the collisions' too)
   PositionConstraint constraint_;
   PoissonSystem system_;
 };
