@@ -117,42 +117,43 @@ void neighbours_of_range(const std::vector<Vec3>& x, const std::vector<Vec3>& xs
   }
 }
 
-// Appends the rows of particles [begin, end) of `pairs` (as neighbours_of_range wrote them, with each row's length
-// in counts[i + 1]) to `out` in the list's code (NeighbourList); counts[i + 1] becomes the row's length in words.
-void encode_rows(const std::vector<std::uint32_t>& pairs, std::size_t begin, std::size_t end,
-                 std::vector<std::int64_t>& counts, std::vector<std::uint16_t>& out) {
-  out.clear();
-  std::size_t q = 0;
+// Writes the rows of particles [begin, end) of `pairs` (as neighbours_of_range wrote them, with each row's length
+// in counts[i + 1]) into `out` in the list's code (NeighbourList) and returns the words written; counts[i + 1]
+// becomes the row's length in words.
+std::size_t encode_rows(const std::vector<std::uint32_t>& pairs, std::size_t begin, std::size_t end,
+                        std::vector<std::int64_t>& counts, std::vector<std::uint16_t>& out) {
+  // At most a head word per row and three words per pair, written through a pointer; `out` only grows, so that a
+  // reused buffer is not zeroed again.
+  const std::size_t bound = pairs.size() * 3 + (end - begin);
+  if (out.size() < bound) out.resize(bound);
+  std::uint16_t* w = out.data();
+  const std::uint32_t* q = pairs.data();
   for (std::size_t i = begin; i < end; ++i) {
     const std::size_t n = static_cast<std::size_t>(counts[i + 1]);
     if (n == 0) continue;  // no words
     if (n > 0xffff) throw std::runtime_error("neighbour list: more than 65535 neighbours of one particle");
-    const std::size_t head = out.size();
-    out.push_back(0);  // k, counted below
+    std::uint16_t* const head = w++;
     std::int64_t previous = static_cast<std::int64_t>(i);
-    std::uint16_t escaped = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t j = pairs[q + k];
-      const std::int64_t d = static_cast<std::int64_t>(j) - previous;
-      if (d <= -32768 || d >= 32768) {
-        out.push_back(static_cast<std::uint16_t>(j & 0xffffu));
-        out.push_back(static_cast<std::uint16_t>(j >> 16));
-        ++escaped;
+    for (std::size_t k = 0; k < n; ++k) {  // the escaped indices, after the head
+      const std::int64_t d = static_cast<std::int64_t>(q[k]) - previous;
+      if (d <= -32768 || d >= 32768) [[unlikely]] {
+        *w++ = static_cast<std::uint16_t>(q[k] & 0xffffu);
+        *w++ = static_cast<std::uint16_t>(q[k] >> 16);
       }
-      previous = j;
+      previous = q[k];
     }
-    out[head] = escaped;
+    *head = static_cast<std::uint16_t>((w - head - 1) / 2);
     previous = static_cast<std::int64_t>(i);
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t j = pairs[q + k];
-      const std::int64_t d = static_cast<std::int64_t>(j) - previous;
-      out.push_back(d <= -32768 || d >= 32768 ? NeighbourList::kEscape
-                                              : static_cast<std::uint16_t>(static_cast<std::int16_t>(d)));
-      previous = j;
+    for (std::size_t k = 0; k < n; ++k) {  // one word per neighbour
+      const std::int64_t d = static_cast<std::int64_t>(q[k]) - previous;
+      *w++ = d <= -32768 || d >= 32768 ? NeighbourList::kEscape
+                                       : static_cast<std::uint16_t>(static_cast<std::int16_t>(d));
+      previous = q[k];
     }
     q += n;
-    counts[i + 1] = static_cast<std::int64_t>(out.size() - head);
+    counts[i + 1] = static_cast<std::int64_t>(w - head);
   }
+  return static_cast<std::size_t>(w - out.data());
 }
 
 }  // namespace
@@ -191,8 +192,7 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
       for (std::size_t i = 0; i < n; ++i) {
         pairs.clear();
         neighbours_of_range(x, xs, g, r2, reach, dimension, owners, i, i + 1, pairs, out.offset);  // rewritten below
-        encode_rows(pairs, i, i + 1, out.offset, code);
-        words += code.size();
+        words += encode_rows(pairs, i, i + 1, out.offset, code);
       }
     }
     out.code.reserve(words + words / 5 + 1);
@@ -206,7 +206,7 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   std::vector<std::vector<std::uint32_t>> pairs(per_round);
   std::vector<std::vector<std::uint16_t>> code(per_round);
-  std::vector<std::size_t> found(per_round);
+  std::vector<std::size_t> found(per_round), used(per_round);
   std::size_t total = 0;
   for (std::size_t first = 0; first < chunks; first += per_round) {
     const std::size_t last = std::min(chunks, first + per_round);
@@ -217,10 +217,11 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
       mine.clear();
       neighbours_of_range(x, xs, g, r2, reach, dimension, owners, b, e, mine, out.offset);
       found[c - first] = mine.size();
-      encode_rows(mine, b, e, out.offset, code[c - first]);
+      used[c - first] = encode_rows(mine, b, e, out.offset, code[c - first]);
     }
     for (std::size_t c = first; c < last; ++c) {
-      out.code.insert(out.code.end(), code[c - first].begin(), code[c - first].end());
+      const auto& words = code[c - first];
+      out.code.insert(out.code.end(), words.begin(), words.begin() + static_cast<std::ptrdiff_t>(used[c - first]));
       total += found[c - first];
     }
   }
