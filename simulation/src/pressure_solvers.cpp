@@ -239,7 +239,7 @@ class ConjugateGradient final : public PressureSolver {
     for (std::int32_t a = 0; a < nc; ++a) member_start_[a + 1] += member_start_[a];
     member_.resize(static_cast<std::size_t>(n));
     std::vector<std::int64_t> fill(member_start_.begin(), member_start_.end() - 1);
-    for (std::int64_t i = 0; i < n; ++i) member_[fill[aggregate_[i]]++] = i;
+    for (std::int64_t i = 0; i < n; ++i) member_[fill[aggregate_[i]]++] = static_cast<std::int32_t>(i);
     // A_c = Pᵀ A P = S + Sᵀ, with S(b, a) = Σ of the stored entries (i, j) with i in aggregate a and j in b, plus half
     // the diagonals of a's members at (a, a): one coarse column at a time through a dense accumulator.
     std::vector<double> acc(static_cast<std::size_t>(nc), 0.0);
@@ -292,7 +292,8 @@ class ConjugateGradient final : public PressureSolver {
 
   std::vector<double> inv_diag_, r_, z_, p_, q_;
   std::vector<std::int32_t> aggregate_;
-  std::vector<std::int64_t> member_start_, member_;
+  std::vector<std::int64_t> member_start_;
+  std::vector<std::int32_t> member_;  // rows, grouped by aggregate
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> coarse_;
   Eigen::VectorXd coarse_rhs_, coarse_solution_;
   bool two_level_ = true;

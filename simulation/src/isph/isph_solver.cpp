@@ -109,11 +109,10 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
   if (config_.smagorinsky) isph::smagorinsky_viscosity(p, c, eddy_viscosity_);
   if (config_.wall_function) isph::wall_shear(p, c, dt, wall_accel_, in_band_);
   isph::predict_velocity(p, c, dt, eddy_viscosity_, wall_accel_, in_band_, u_star_);
-  isph::velocity_divergence(p, u_star_, c, divergence_);
   times.other += seconds_since(t0);
   t0 = Clock::now();
 
-  isph::assemble_pressure_poisson(p, number_density_, surface_, divergence_, u_star_, c, dt, unknown_, system_);
+  isph::assemble_pressure_poisson(p, number_density_, surface_, u_star_, c, dt, unknown_, system_);
   solution_.assign(static_cast<std::size_t>(system_.rows()), 0.0);
   for (std::int64_t i = 0; i < N; ++i)
     if (unknown_[i] >= 0) solution_[unknown_[i]] = p.pressure[i];  // warm start

@@ -58,21 +58,4 @@ void predict_velocity(const Particles& p, const StepContext& c, double dt, const
   }
 }
 
-void velocity_divergence(const Particles& p, const std::vector<Vec3>& u_star, const StepContext& c,
-                         std::vector<double>& div) {
-  const auto N = static_cast<std::int64_t>(p.size());
-  div.assign(p.size(), 0.0);
-#pragma omp parallel for schedule(dynamic, 1024)
-  for (std::int64_t i = 0; i < N; ++i) {
-    if (p.kind[i] != Kind::Fluid) continue;
-    double s = 0.0;
-    for (const std::uint32_t j : c.list.row(i)) {
-      if (!p.is_water(j)) continue;  // open-boundary particles bring their prescribed velocity in
-      const Vec3 xij = p.position[i] - p.position[j];
-      s += dot(u_star[j] - u_star[i], xij) * c.kernel.gradient_factor(norm(xij));
-    }
-    div[i] = s * c.volume * c.gradient_scale;
-  }
-}
-
 }  // namespace inundate::sim::isph

@@ -8,10 +8,10 @@
 namespace inundate::sim::isph {
 namespace {
 
-// A_ij = 2V (x_ij·∇W_ij)/(|x_ij|² + η²): ⟨∇²φ⟩_i = Σ_j A_ij (φ_i − φ_j) (standard SPH Laplacian, METHODS.md).
-inline double laplacian_weight(const Vec3& xij, const StepContext& c) {
-  const double r2 = norm2(xij);
-  return 2.0 * c.laplacian_scale * c.volume * c.kernel.gradient_factor(std::sqrt(r2)) * r2 / (r2 + c.eta2);
+// A_ij = 2V (x_ij·∇W_ij)/(|x_ij|² + η²): ⟨∇²φ⟩_i = Σ_j A_ij (φ_i − φ_j) (standard SPH Laplacian, METHODS.md),
+// with F = gradient_factor(|x_ij|) (∇W_ij = F x_ij) and r2 = |x_ij|².
+inline double laplacian_weight(double r2, double F, const StepContext& c) {
+  return 2.0 * c.laplacian_scale * c.volume * F * r2 / (r2 + c.eta2);
 }
 
 
@@ -34,8 +34,8 @@ void sort_rows_by_column(std::vector<std::int32_t>& column, std::vector<float>* 
 }  // namespace
 
 void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
-                               const std::vector<std::uint8_t>& surface, const std::vector<double>& div,
-                               const std::vector<Vec3>& u_star, const StepContext& c, double dt,
+                               const std::vector<std::uint8_t>& surface, const std::vector<Vec3>& u_star,
+                               const StepContext& c, double dt,
                                std::vector<std::int32_t>& unknown, PoissonSystem& s) {
   const auto N = static_cast<std::int64_t>(p.size());
   unknown.assign(p.size(), -1);
@@ -44,14 +44,16 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
     if (p.kind[i] == Kind::Fluid && !(surface[i] & 1)) unknown[i] = static_cast<std::int32_t>(rows++);
   if (rows >= std::numeric_limits<std::int32_t>::max())
     throw std::runtime_error("pressure Poisson system: more than 2^31 unknowns");
-  std::vector<std::int64_t> row_particle(static_cast<std::size_t>(rows));
+  std::vector<std::uint32_t> row_particle(static_cast<std::size_t>(rows));  // particles < 2^32 (the list's indices)
   for (std::int64_t i = 0; i < N; ++i)
-    if (unknown[i] >= 0) row_particle[unknown[i]] = i;
+    if (unknown[i] >= 0) row_particle[unknown[i]] = static_cast<std::uint32_t>(i);
 
   // Each row's stored length exactly (its unknown fluid neighbours with a later row, sorted: the system keeps the
   // upper triangle, escapes take two slots), so that the rows are written in their final place: an upper bound (all
   // neighbours) followed by compaction kept about 1.6 times the entries' memory.
-  std::vector<std::int64_t> start(static_cast<std::size_t>(rows) + 1, 0);
+  // Each row's slots, then their offsets, straight in the system's row_start (no second array of them).
+  std::vector<std::int32_t>& start = s.row_start;
+  start.assign(static_cast<std::size_t>(rows) + 1, 0);
   std::int64_t entries = 0;
 #pragma omp parallel reduction(+ : entries)
   {
@@ -65,19 +67,23 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
       }
       entries += count;
       if (far == 0) {  // no column more than a step from the row: no escapes
-        start[r + 1] = count;
+        start[r + 1] = static_cast<std::int32_t>(count);
         continue;
       }
       columns.clear();
       for (const std::uint32_t j : c.list.row(row_particle[r]))
         if (unknown[j] > r) columns.push_back(unknown[j]);
       sort_rows_by_column(columns, nullptr);
-      start[r + 1] = PoissonSystem::encoded_length(columns.data(), count, r);
+      start[r + 1] = static_cast<std::int32_t>(PoissonSystem::encoded_length(columns.data(), count, r));
     }
   }
-  for (std::int64_t r = 0; r < rows; ++r) start[r + 1] += start[r];
-  if (start[rows] >= std::numeric_limits<std::int32_t>::max())
-    throw std::runtime_error("pressure Poisson system: more than 2^31 nonzeros");
+  std::int64_t total = 0;
+  for (std::int64_t r = 0; r < rows; ++r) {
+    total += start[r + 1];
+    if (total >= std::numeric_limits<std::int32_t>::max())
+      throw std::runtime_error("pressure Poisson system: more than 2^31 nonzeros");
+    start[r + 1] = static_cast<std::int32_t>(total);
+  }
   // Filled in place of the previous step's matrix, so that two matrices never coexist in memory (cleared first:
   // a larger block is then taken without copying the old entries).
   s.step.clear();
@@ -99,9 +105,15 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
       const auto i = row_particle[r];
       columns.clear();
       values.clear();
-      double diagonal_sum = 0.0, known = 0.0;
+      double diagonal_sum = 0.0, known = 0.0, divergence = 0.0;
       for (const std::uint32_t j : c.list.row(i)) {
-        double a = laplacian_weight(p.position[i] - p.position[j], c);
+        const Vec3 xij = p.position[i] - p.position[j];
+        const double r2 = norm2(xij);
+        const double F = c.kernel.gradient_factor(std::sqrt(r2));
+        // ∇·u*_i = Σ_j V (u*_j − u*_i)·∇W_ij over water neighbours, lattice-scaled (open-boundary particles bring
+        // their prescribed velocity in); summed here, where the pair's F is at hand, instead of in a pass of its own.
+        if (p.is_water(j)) divergence += dot(u_star[j] - u_star[i], xij) * F;
+        double a = laplacian_weight(r2, F, c);
         if (p.is_water(j) && unknown[j] >= 0) a = static_cast<float>(a);  // as stored (see PoissonSystem)
         diagonal_sum += a;
         if (p.kind[j] == Kind::Open) {
@@ -122,14 +134,13 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
       // Every unknown fluid particle, those just below the surface included: if the free-surface row lifts
       // off, the density deficit of the row below lowers its pressure and pulls the surface back.
       const double rho_n = rho0 * n[i] / c.n0;
-      const double source = (rho0 + alpha * rho_n) / dt * div[i] + alpha * (rho0 - rho_n) / (dt * dt);
+      const double div = divergence * c.volume * c.gradient_scale;
+      const double source = (rho0 + alpha * rho_n) / dt * div + alpha * (rho0 - rho_n) / (dt * dt);
       s.rhs[r] = -(source - known);
       sort_rows_by_column(columns, &values);
       s.encode_row(columns.data(), values.data(), static_cast<std::int64_t>(columns.size()), r, start[r]);
     }
   }
-  s.row_start.resize(static_cast<std::size_t>(rows) + 1);
-  for (std::int64_t r = 0; r <= rows; ++r) s.row_start[r] = static_cast<std::int32_t>(start[r]);
 }
 
 void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unknown,

@@ -85,11 +85,6 @@ void predict_velocity(const Particles& p, const StepContext& c, double dt, const
                       const std::vector<Vec3>& wall_accel, const std::vector<std::uint8_t>& in_band,
                       std::vector<Vec3>& u_star);
 
-// ∇·u*_i = Σ_j V (u*_j − u*_i)·∇W_ij over fluid and open-boundary neighbours, for fluid particles; the walls enter the
-// projection through their Neumann condition (solid_pressure_offset), not through this source.
-void velocity_divergence(const Particles& p, const std::vector<Vec3>& u_star, const StepContext& c,
-                         std::vector<double>& div);
-
 // The pressure a solid particle s shows fluid particle i: p_i + ρ0 c_is with
 //   c_is = g·x_si + ((u*_i − u_s)/Δt − g)·n_s (x_si·n_s),  x_si = x_s − x_i,
 // i.e. the pressure continued into the solid along the Neumann condition of the projection,
@@ -111,10 +106,12 @@ inline double solid_pressure_offset(const Particles& p, std::size_t i, std::size
 // surface (p = config.surface_pressure there). Solid neighbours enter with their mirror value (solid_pressure_offset), open-boundary
 // neighbours with their prescribed pressure (Dirichlet), both known terms: the unknowns are fluid pressures
 // only. `unknown[i]` is the row of particle i or -1. Rows are scaled so that the diagonal is positive.
+// ∇·u*_i = Σ_j V (u*_j − u*_i)·∇W_ij over fluid and open-boundary neighbours, summed in the same pass; the walls
+// enter the projection through their Neumann condition (solid_pressure_offset), not through this source.
 void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
-                               const std::vector<std::uint8_t>& surface, const std::vector<double>& div,
-                               const std::vector<Vec3>& u_star, const StepContext& c, double dt,
-                               std::vector<std::int32_t>& unknown, PoissonSystem& system);
+                               const std::vector<std::uint8_t>& surface, const std::vector<Vec3>& u_star,
+                               const StepContext& c, double dt, std::vector<std::int32_t>& unknown,
+                               PoissonSystem& system);
 
 // Scatters the solution to the fluid (config.surface_pressure on the free surface) and gives each wall and body particle next to
 // fluid the Shepard average of its neighbours' mirror values, each dummy its wall particle's (for output and

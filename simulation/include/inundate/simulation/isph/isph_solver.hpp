@@ -91,7 +91,6 @@ class IsphSolver {
   std::vector<double> number_density_;
   std::vector<std::uint8_t> surface_;
   std::vector<Vec3> u_star_;
-  std::vector<double> divergence_;
   std::vector<std::int32_t> unknown_;
   std::vector<double> solution_;
   std::vector<double> eddy_viscosity_;
