@@ -17,6 +17,7 @@
 #include "inundate/scenarios/scenario_loader.hpp"
 #include "inundate/tools/building_impacts.hpp"
 #include "inundate/tools/gauge_log.hpp"
+#include "inundate/tools/products.hpp"
 #include "inundate/tools/run_scenario.hpp"
 
 using namespace inundate;
@@ -109,6 +110,11 @@ scene:
   std::printf("[debris impact] exposure.csv: debris_force_max %.0f N, debris_impulse %.0f N s\n", force_max, total);
   EXPECT_GE(force_max, resting);
   EXPECT_NEAR(total, impulse, 1e-6 * impulse);
+  // `inundate products` reads the same totals back from the run's folder.
+  const tools::ProductInputs again = tools::read_product_inputs(dir / "out");
+  ASSERT_EQ(again.debris_impulse.size(), 1u);
+  EXPECT_NEAR(again.debris_impulse[0], impulse, 1e-9 * impulse);
+  EXPECT_NEAR(again.debris_force_max[0], force_max, 1e-6 * force_max);
 
   // Stopped at 1 s (mid-bounce) and resumed to 2 s: the same file.
   tools::RunOptions half = options;
