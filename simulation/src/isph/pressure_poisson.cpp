@@ -14,7 +14,6 @@ inline double laplacian_weight(double r2, double F, const StepContext& c) {
   return 2.0 * c.laplacian_scale * c.volume * F * r2 / (r2 + c.eta2);
 }
 
-
 // Sorts a row's columns (and its values with them, when given) by insertion: the rows are short and nearly sorted
 // (the list follows the cells, and the particles are in cell order).
 void sort_rows_by_column(std::vector<std::int32_t>& column, std::vector<float>* value) {
@@ -48,10 +47,10 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
   for (std::int64_t i = 0; i < N; ++i)
     if (unknown[i] >= 0) row_particle[unknown[i]] = static_cast<std::uint32_t>(i);
 
-  // Each row's stored length exactly (its unknown fluid neighbours with a later row, sorted: the system keeps the
-  // upper triangle, escapes take two slots), so that the rows are written in their final place: an upper bound (all
-  // neighbours) followed by compaction kept about 1.6 times the entries' memory.
-  // Each row's slots, then their offsets, straight in the system's row_start (no second array of them).
+  // Each row's stored length exactly (its unknown fluid neighbours with a later row: the system keeps the upper
+  // triangle; escapes take two slots), so that the rows are written in their final place: an upper bound (all
+  // neighbours) followed by compaction kept about 1.6 times the entries' memory. The lengths, then their offsets,
+  // go straight into the system's row_start.
   std::vector<std::int32_t>& start = s.row_start;
   start.assign(static_cast<std::size_t>(rows) + 1, 0);
   std::int64_t entries = 0;
