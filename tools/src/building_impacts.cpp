@@ -9,25 +9,6 @@
 #include "inundate/simulation/fields/max_fields.hpp"
 
 namespace inundate::tools {
-namespace {
-
-double distance_to_segment(double px, double py, const std::array<double, 2>& a, const std::array<double, 2>& b) {
-  const double vx = b[0] - a[0], vy = b[1] - a[1];
-  const double len2 = vx * vx + vy * vy;
-  const double t = len2 > 0 ? std::clamp(((px - a[0]) * vx + (py - a[1]) * vy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(px - (a[0] + t * vx), py - (a[1] + t * vy));
-}
-
-// Horizontal distance from a point to a footprint: 0 inside, else to its nearest edge.
-double distance_to_footprint(const sim::fields::Footprint& footprint, double x, double y) {
-  if (sim::fields::inside_footprint(footprint, x, y)) return 0.0;
-  double d = std::numeric_limits<double>::infinity();
-  for (const auto& ring : footprint)
-    for (std::size_t a = 0; a < ring.size(); ++a) d = std::min(d, distance_to_segment(x, y, ring[a], ring[(a + 1) % ring.size()]));
-  return d;
-}
-
-}  // namespace
 
 const std::vector<std::string>& impact_columns() {
   static const std::vector<std::string> columns{"building", "body", "fx", "fy", "fz", "impulse"};
@@ -60,7 +41,7 @@ int BuildingLocator::building_at(const sim::Vec3& point, const sim::Vec3& normal
     const geometry::BuildingRecord& b = (*buildings_)[k];
     if (point.z < b.ground - tolerance_ || point.z > b.roof + tolerance_) continue;
     if (normal.z > 0.7 && point.z < b.ground + tolerance_) continue;  // the ground
-    const double d = distance_to_footprint(b.footprint, point.x, point.y);
+    const double d = sim::fields::footprint_distance(b.footprint, point.x, point.y);
     if (d <= nearest) {
       nearest = d;
       best = static_cast<int>(k);

@@ -282,14 +282,6 @@ void write_profiles(const fs::path& path, const MaxFieldsState& m) {
 
 // --- Exposure -----------------------------------------------------------------------------------------
 
-double segment_distance(double px, double py, const std::array<double, 2>& a, const std::array<double, 2>& b) {
-  const double vx = b[0] - a[0], vy = b[1] - a[1];
-  const double len2 = vx * vx + vy * vy;
-  double t = len2 > 0 ? ((px - a[0]) * vx + (py - a[1]) * vy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(px - (a[0] + t * vx), py - (a[1] + t * vy));
-}
-
 struct Exposure {
   double depth = 0, flux = 0;
 };
@@ -314,11 +306,7 @@ Exposure exposure_of(const geometry::BuildingRecord& b, const MaxFieldsState& m)
       const std::size_t k = static_cast<std::size_t>(j) * g.nx + i;
       if (!wet(m, k)) continue;
       const double x = g.centre_x(i), y = g.centre_y(j);
-      bool near = sim::fields::inside_footprint(b.footprint, x, y);
-      for (const auto& ring : b.footprint)
-        for (std::size_t a = 0; a < ring.size() && !near; ++a)
-          near = segment_distance(x, y, ring[a], ring[(a + 1) % ring.size()]) <= g.cell;
-      if (!near) continue;
+      if (sim::fields::footprint_distance(b.footprint, x, y) > g.cell) continue;
       e.depth = std::max(e.depth, m.depth_max[k]);
       e.flux = std::max(e.flux, m.momentum_flux_max[k]);
     }
@@ -461,7 +449,7 @@ void read_impact_totals(const fs::path& impacts_csv, std::size_t building_count,
   if (!fs::exists(impacts_csv)) return;
   const GaugeTable t = read_gauge_table(impacts_csv);
   if (t.names != impact_columns())
-    throw std::runtime_error(impacts_csv.string() + ": expected the columns time," + "building,body,fx,fy,fz,impulse");
+    throw std::runtime_error(impacts_csv.string() + ": expected the columns time,building,body,fx,fy,fz,impulse");
   in.debris_force_max.assign(building_count, 0.0);
   in.debris_impulse.assign(building_count, 0.0);
   // The rows of one step share its time: the bodies' forces on a building add up before the largest is taken.

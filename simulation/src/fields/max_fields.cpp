@@ -40,6 +40,21 @@ bool inside_footprint(const Footprint& footprint, double x, double y) {
   return inside;
 }
 
+double footprint_distance(const Footprint& footprint, double x, double y) {
+  if (inside_footprint(footprint, x, y)) return 0.0;
+  double d = std::numeric_limits<double>::infinity();
+  for (const Ring& ring : footprint)
+    for (std::size_t a = 0; a < ring.size(); ++a) {
+      const auto& p = ring[a];
+      const auto& q = ring[(a + 1) % ring.size()];
+      const double vx = q[0] - p[0], vy = q[1] - p[1];
+      const double len2 = vx * vx + vy * vy;
+      const double t = len2 > 0 ? std::clamp(((x - p[0]) * vx + (y - p[1]) * vy) / len2, 0.0, 1.0) : 0.0;
+      d = std::min(d, std::hypot(x - (p[0] + t * vx), y - (p[1] + t * vy)));
+    }
+  return d;
+}
+
 MapGrid grid_over(double lo_x, double lo_y, double hi_x, double hi_y, double cell, int dimension) {
   if (!(cell > 0)) throw std::invalid_argument("map cell size " + std::to_string(cell) + " is not positive");
   MapGrid g;

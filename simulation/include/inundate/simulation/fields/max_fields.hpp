@@ -65,6 +65,9 @@ double sample_ground(const GroundSamples& ground, double x, double y);
 // Even-odd point in polygon over all rings.
 bool inside_footprint(const Footprint& footprint, double x, double y);
 
+// Horizontal distance from (x, y) to a footprint: 0 inside it, else to its nearest edge.
+double footprint_distance(const Footprint& footprint, double x, double y);
+
 // The grid over [lo, hi] (local x, y; 2D: x only) with square cells of `cell`, covering it entirely.
 MapGrid grid_over(double lo_x, double lo_y, double hi_x, double hi_y, double cell, int dimension);
 
