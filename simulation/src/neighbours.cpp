@@ -64,7 +64,7 @@ namespace {
 // `xs` holds the positions in the grid's sorted order, so that the candidates of a row of cells are read
 // contiguously; each candidate is written and kept or overwritten without a branch (the cell rows are
 // contiguous ranges of the sorted array, three cells each in 3D).
-void neighbours_of_range(const std::vector<Vec3>& x, const std::vector<Vec3>& xs, const CellGrid& g, double r2,
+void neighbours_of_range(const std::vector<Vec3>& x, std::span<const Vec3> xs, const CellGrid& g, double r2,
                          int reach, int dimension, const std::vector<std::uint8_t>* owners, std::size_t begin,
                          std::size_t end, std::vector<std::uint32_t>& out, std::vector<std::int64_t>& counts) {
   const int kz = dimension == 3 ? reach : 0;
@@ -159,7 +159,7 @@ std::size_t encode_rows(const std::vector<std::uint32_t>& pairs, std::size_t beg
 }  // namespace
 
 void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double radius, int dimension,
-                          NeighbourList& out, const std::vector<std::uint8_t>* owners, std::vector<Vec3>* scratch) {
+                          NeighbourList& out, const std::vector<std::uint8_t>* owners, std::span<Vec3> scratch) {
   // Cells may be smaller than the radius: the stencil reaches ceil(radius/cell) cells each way (the solver uses
   // cells of half the radius: 125 cells and about 230 candidates per particle in 3D instead of 27 and 400).
   const int reach = static_cast<int>(std::ceil(radius / g.cell - 1e-9));
@@ -175,8 +175,11 @@ void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& g, double 
   // doubled the list's memory while they were copied (the process's peak at 10^6 particles). The code keeps
   // its capacity from the last step, 20% more than that step's words; the first call counts them first.
   std::vector<Vec3> own;
-  std::vector<Vec3>& xs = scratch ? *scratch : own;
-  xs.resize(n);
+  if (scratch.size() < n) {
+    own.resize(n);
+    scratch = own;
+  }
+  const std::span<Vec3> xs = scratch.first(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t q = 0; q < n; ++q) xs[q] = x[g.sorted[q]];
   const std::size_t previous = out.code.size();

@@ -370,8 +370,8 @@ void multiply(const PoissonSystem& s, const std::vector<double>& in, std::vector
       double* spilled = mine.data();
       std::size_t spill_size = mine.size();
       const std::int32_t* row_start = s.row_start.data();
-      const std::uint16_t* step = s.step.data();
-      const float* value = s.value.data();
+      const std::uint16_t* step = s.step();
+      const float* value = s.value();
       const double* x = in.data();
       double* y = out.data();
       for (std::int64_t i = begin; i < end; ++i) y[i] = 0.0;

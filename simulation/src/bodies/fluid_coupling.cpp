@@ -37,7 +37,7 @@ std::vector<Vec3> contact_impulse_per_body(const BodySystem& bodies) {
 
 std::int64_t keep_fluid_out_of_solids(const Particles& p, const std::vector<RigidBody>& bodies,
                                       std::span<const StaticDistance* const> statics, double clearance,
-                                      std::vector<Vec3>& x, std::vector<Vec3>& u) {
+                                      std::span<Vec3> x, std::vector<Vec3>& u) {
   std::int64_t moved = 0;
   const auto N = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for schedule(static) reduction(+ : moved)
@@ -83,7 +83,7 @@ CoupledStepReport coupled_step(IsphSolver& solver, Particles& p, BodySystem& bod
   // Fluid stays at least a quarter spacing from every solid surface (its particles sit half a spacing off it).
   const double clearance = 0.25 * solver.config().dx;
   const std::vector<RigidBody>& body_list = bodies.bodies();
-  solver.set_position_constraint([&](const Particles& q, std::vector<Vec3>& x, std::vector<Vec3>& u) {
+  solver.set_position_constraint([&](const Particles& q, std::span<Vec3> x, std::vector<Vec3>& u) {
     keep_fluid_out_of_solids(q, body_list, statics, clearance, x, u);
   });
   r.fluid = solver.step(p, dt, step_index, times);

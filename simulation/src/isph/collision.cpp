@@ -2,13 +2,12 @@
 
 namespace inundate::sim::isph {
 
-std::int64_t collide_close_pairs(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u, const StepContext& c,
-                                 double dt, std::vector<Vec3f>& du) {
+std::int64_t collide_close_pairs(const Particles& p, std::span<Vec3> x, std::vector<Vec3>& u, const StepContext& c,
+                                 double dt, std::span<Vec3f> du) {
   const auto N = static_cast<std::int64_t>(p.size());
   const double reach = c.config.collision_distance * c.config.dx;
   const double reach2 = reach * reach;
   const double share = 0.5 * (1.0 + kCollisionRestitution);
-  du.resize(p.size());
   std::int64_t collided = 0;
 #pragma omp parallel for schedule(dynamic, 1024) reduction(+ : collided)
   for (std::int64_t i = 0; i < N; ++i) {

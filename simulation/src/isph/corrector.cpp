@@ -2,24 +2,32 @@
 
 namespace inundate::sim::isph {
 
-void apply_pressure_gradient(const Particles& p, const std::vector<double>& pressure, const std::vector<Mat3>& L,
+void apply_pressure_gradient(const Particles& p, std::span<const double> pressure, std::span<Mat3> L, bool L_given,
                              const std::vector<std::uint8_t>& surface, bool corrected_interior, double dt,
                              const StepContext& c, std::vector<Vec3>& u) {
   const auto N = static_cast<std::int64_t>(p.size());
+  const int d = c.config.dimension;
+  const Mat3 identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
   const double scale = dt / c.config.density;
   // The symmetric form p_j + p_i is consistent at the free surface only with p = 0 there: it takes the pressures
   // relative to the surface particles' value.
   const double surface_pair = 2.0 * c.surface_pressure;
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
-    if (p.kind[i] != Kind::Fluid) continue;
+    if (p.kind[i] != Kind::Fluid) {
+      if (!L_given) L[i] = identity;
+      continue;
+    }
     Vec3 s{};
     const double pi = pressure[i];
     const bool free_surface = surface[i] & 1;
     const bool corrected = corrected_interior || free_surface;
+    const bool sum_bracket = corrected && !L_given;
+    CorrectionBracket bracket;
     for (const std::uint32_t j : c.list.row(i)) {
       const Vec3 xij = p.position[i] - p.position[j];
       const double f = c.kernel.gradient_factor(norm(xij));
+      if (sum_bracket) bracket.add(xij, f, c.volume, d == 3);
       const double pj = p.is_water(j)
                             ? pressure[j]  // fluid, or an open-boundary particle's prescribed (Dirichlet) pressure
                             : pi + solid_pressure_offset(p, static_cast<std::size_t>(i), j, u[i], dt, c.config);
@@ -27,6 +35,7 @@ void apply_pressure_gradient(const Particles& p, const std::vector<double>& pres
     }
     s *= c.volume;
     if (!corrected) s *= c.gradient_scale;
+    if (!L_given) L[i] = corrected ? bounded_inverse(bracket.matrix(), d, kCorrectionFloor) : identity;
     if (corrected) {
       const Mat3& m = L[i];
       s = Vec3{m[0] * s.x + m[1] * s.y + m[2] * s.z, m[3] * s.x + m[4] * s.y + m[5] * s.z,

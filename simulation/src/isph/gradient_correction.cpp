@@ -5,7 +5,6 @@
 #include "steps.hpp"
 
 namespace inundate::sim::isph {
-namespace {
 
 // L = M⁻¹ for the symmetric d×d block of m (M = Σ_j V ∇W_ij ⊗ (x_j − x_i) is symmetric for radial kernels),
 // with M's eigenvalues held at or above `floor`: a half-space support has eigenvalues near 1 and 1/2, which
@@ -44,18 +43,23 @@ Mat3 bounded_inverse(const Mat3& m, int d, double floor) {
   return inv;
 }
 
-}  // namespace
-
-void gradient_correction(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& select,
-                         std::vector<Mat3>& L) {
+void correction_matrices(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& select,
+                         std::span<Mat3> L) {
   const auto N = static_cast<std::int64_t>(p.size());
   const int d = c.config.dimension;
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
-    if (!(p.kind[i] == Kind::Fluid && (select.empty() || (select[i] & 1))))
+    if (!(p.kind[i] == Kind::Fluid && (select.empty() || (select[i] & 1)))) {
       L[i] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    else
-      L[i] = bounded_inverse(L[i], d, 0.4);
+      continue;
+    }
+    const Vec3 xi = p.position[i];
+    CorrectionBracket bracket;
+    for (const std::uint32_t j : c.list.row(i)) {
+      const Vec3 xij = xi - p.position[j];
+      bracket.add(xij, c.kernel.gradient_factor(norm(xij)), c.volume, d == 3);
+    }
+    L[i] = bounded_inverse(bracket.matrix(), d, kCorrectionFloor);
   }
 }
 

@@ -27,6 +27,19 @@ std::vector<std::size_t> worst(const std::vector<double>& score, std::size_t cou
 
 }  // namespace
 
+IsphSolver::PostSolveArrays IsphSolver::post_solve_arrays(std::size_t n) {
+  const bool shift = config_.shifting, du = config_.shifting || config_.collision_distance > 0.0;
+  const std::size_t at_L = WorkBuffer::bytes_for<double>(n);
+  const std::size_t at_x = at_L + WorkBuffer::bytes_for<isph::Mat3>(n);
+  const std::size_t at_shift = at_x + WorkBuffer::bytes_for<Vec3>(n);
+  const std::size_t at_du = at_shift + (shift ? WorkBuffer::bytes_for<Vec3f>(n) : 0);
+  const std::size_t end = at_du + (du ? WorkBuffer::bytes_for<Vec3f>(n) : 0);
+  WorkBuffer& spent = system_.lend_storage();
+  spent.reserve(end);
+  return {spent.array<double>(0, n), spent.array<isph::Mat3>(at_L, n), spent.array<Vec3>(at_x, n),
+          spent.array<Vec3f>(at_shift, shift ? n : 0), spent.array<Vec3f>(at_du, du ? n : 0)};
+}
+
 IsphSolver::IsphSolver(IsphConfig config, std::unique_ptr<PressureSolver> pressure_solver)
     : config_(config),
       kernel_(config.kernel, config.h, config.dimension),
@@ -69,7 +82,10 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
     for (std::size_t i = 0; i < p.size(); ++i)
       owners_[i] = p.kind[i] == Kind::Dummy ? 0 : p.is_water(i) ? 1 : 2;
     const CellGrid g = build_cell_grid(p.position, 0.5 * support, dim);
-    build_neighbour_list(p.position, g, support, dim, list_, &owners_, &x_new_);  // x_new_ is spent until the corrector
+    // The positions in the grid's order in the block of the last step's system, spent since its solve.
+    WorkBuffer& spent = system_.lend_storage();
+    spent.reserve(WorkBuffer::bytes_for<Vec3>(p.size()));
+    build_neighbour_list(p.position, g, support, dim, list_, &owners_, spent.array<Vec3>(0, p.size()));
   }
   times.neighbours += seconds_since(t0);
   t0 = Clock::now();
@@ -82,7 +98,7 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
   StepReport report;
   report.dt = dt;
 
-  report.free_surface = isph::kernel_sums(p, c, number_density_, surface_, L_);
+  report.free_surface = isph::kernel_sums(p, c, number_density_, surface_);
   report.free_surface += isph::complete_free_surface(p, number_density_, c, surface_);
   double volume_error = 0.0, volume_error_sum = 0.0, volume_sum = 0.0;
   std::int64_t interior = 0;
@@ -99,11 +115,6 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
   report.volume_error_mean = interior > 0 ? volume_error_sum / static_cast<double>(interior) : 0.0;
   report.interior_volume_error =
       interior > 0 ? std::abs(volume_sum / static_cast<double>(interior) - 1.0) : 0.0;
-
-  const bool corrected = config_.kernel_gradient_correction;
-  isph::gradient_correction(p, c, corrected ? std::vector<std::uint8_t>{} : surface_, L_);
-  const std::vector<isph::Mat3>& L = L_;
-  const std::vector<isph::Mat3>* Lp = corrected ? &L : nullptr;
 
   eddy_viscosity_.clear();
   if (config_.smagorinsky) isph::smagorinsky_viscosity(p, c, eddy_viscosity_);
@@ -144,23 +155,30 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
     throw SimulationFailure(m.str(), worst(score, 100));
   }
 
-  std::vector<double>& pressure = pressure_;
+  const PostSolveArrays a = post_solve_arrays(p.size());
+  const std::span<double> pressure = a.pressure;
   isph::scatter_pressure(p, unknown_, solution_, u_star_, c, dt, pressure);
+  const bool corrected = config_.kernel_gradient_correction;
+  const std::span<isph::Mat3> L = a.L;
+  // The bodies' reactions need L before the corrector; without bodies the corrector sums it in its own pair loop.
+  const bool bodies = p.count(Kind::Body) > 0;
+  if (bodies) isph::correction_matrices(p, c, corrected ? std::vector<std::uint8_t>{} : surface_, L);
   // Before the fluid velocities and positions change: the reaction of the same pair terms on body particles.
-  if (p.count(Kind::Body) > 0)
+  if (bodies)
     isph::solid_reaction_forces(p, pressure, L, surface_, corrected, u_star_, eddy_viscosity_, dt, c, body_force_);
   else
     std::vector<Vec3>().swap(body_force_);  // none: no memory for it
 
   // Corrector (Asai et al. 2012, step 3): uⁿ⁺¹ = u* − (Δt/ρ0) ∇pⁿ⁺¹ (in place of u*), xⁿ⁺¹ = xⁿ + Δt uⁿ⁺¹.
   std::vector<Vec3>& u_new = u_star_;
-  isph::apply_pressure_gradient(p, pressure, L, surface_, corrected, dt, c, u_new);
-  std::vector<Vec3>& x_new = x_new_;
-  x_new.resize(p.size());
+  isph::apply_pressure_gradient(p, pressure, L, bodies, surface_, corrected, dt, c, u_new);
+  const std::span<Vec3> x_new = a.x_new;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < N; ++i) x_new[i] = p.kind[i] == Kind::Fluid ? p.position[i] + u_new[i] * dt : p.position[i];
-  if (config_.shifting) isph::shift_particles(p, x_new, u_new, surface_, Lp, c, dt, shift_, shift_du_);
-  if (config_.collision_distance > 0.0) report.collided = isph::collide_close_pairs(p, x_new, u_new, c, dt, shift_du_);
+  if (config_.shifting)
+    isph::shift_particles(p, x_new, u_new, surface_, corrected ? L : std::span<const isph::Mat3>{}, c, dt, a.shift,
+                          a.du);
+  if (config_.collision_distance > 0.0) report.collided = isph::collide_close_pairs(p, x_new, u_new, c, dt, a.du);
   if (constraint_) constraint_(p, x_new, u_new);
 
   // Failure checks before anything is committed.
@@ -200,11 +218,12 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
   }
   report.max_speed = std::sqrt(umax2);
 
-  p.position.swap(x_new);
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < N; ++i)
+  for (std::int64_t i = 0; i < N; ++i) {
+    p.position[i] = x_new[i];
     if (p.kind[i] == Kind::Fluid) p.velocity[i] = u_new[i];
-  p.pressure.swap(pressure);
+    p.pressure[i] = pressure[i];
+  }
   times.other += seconds_since(t0);
   return report;
 }

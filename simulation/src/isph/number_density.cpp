@@ -26,17 +26,15 @@ void lattice_operator_scales(const Kernel& kernel, double dx, double eta2, doubl
 }
 
 std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<double>& n,
-                         std::vector<std::uint8_t>& surface, std::vector<Mat3>& bracket) {
+                         std::vector<std::uint8_t>& surface) {
   const auto N = static_cast<std::int64_t>(p.size());
   const std::vector<Vec3>& x = p.position;
   n.resize(p.size());
   surface.assign(p.size(), 0);
-  bracket.resize(p.size());
   const double w0 = c.kernel.value(0.0);
   const double limit = c.config.beta * c.n0, sparse = 0.8 * c.n0;
   const double lopsided = 0.25 * c.surface_asymmetry;
   std::int64_t count = 0;
-  const bool three_d = c.config.dimension == 3;
 #pragma omp parallel for schedule(dynamic, 1024) reduction(+ : count)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) {
@@ -46,26 +44,13 @@ std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<d
     const Vec3 xi = x[i];
     double s = w0;
     Vec3 g{};  // Σ_j ∇W_ij
-    // M = −V Σ_j F(r) x_ij ⊗ x_ij is symmetric: its upper triangle only (xx, xy, xz, yy, yz, zz).
-    double mxx = 0, mxy = 0, mxz = 0, myy = 0, myz = 0, mzz = 0;
     for (const std::uint32_t j : c.list.row(i)) {
       const Vec3 xij = xi - x[j];
       const double r = norm(xij);
       s += c.kernel.value(r);
-      const double f = c.kernel.gradient_factor(r);
-      g += xij * f;
-      const Vec3 gv = xij * (f * c.volume);
-      mxx -= gv.x * xij.x;
-      mxy -= gv.x * xij.y;
-      myy -= gv.y * xij.y;
-      if (three_d) {
-        mxz -= gv.x * xij.z;
-        myz -= gv.y * xij.z;
-        mzz -= gv.z * xij.z;
-      }
+      g += xij * c.kernel.gradient_factor(r);
     }
     n[i] = s;
-    bracket[i] = Mat3{mxx, mxy, mxz, mxy, myy, myz, mxz, myz, mzz};
     if (s < limit && (s < sparse || norm(g) * c.volume > lopsided)) {
       surface[i] = 1;
       ++count;

@@ -83,12 +83,8 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
       throw std::runtime_error("pressure Poisson system: more than 2^31 nonzeros");
     start[r + 1] = static_cast<std::int32_t>(total);
   }
-  // Filled in place of the previous step's matrix, so that two matrices never coexist in memory (cleared first:
-  // a larger block is then taken without copying the old entries).
-  s.step.clear();
-  s.value.clear();
-  s.step.resize(static_cast<std::size_t>(start[rows]));
-  s.value.resize(static_cast<std::size_t>(start[rows]));
+  // Filled in the block of the previous step's matrix, so that two matrices never coexist in memory.
+  s.reset_slots(start[rows]);
   s.upper_entries = entries;
   s.diagonal.resize(static_cast<std::size_t>(rows));
   s.rhs.assign(static_cast<std::size_t>(rows), 0.0);
@@ -144,9 +140,8 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
 
 void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unknown,
                       const std::vector<double>& solution, const std::vector<Vec3>& u_star, const StepContext& c,
-                      double dt, std::vector<double>& pressure) {
+                      double dt, std::span<double> pressure) {
   const auto N = static_cast<std::int64_t>(p.size());
-  pressure.resize(p.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < N; ++i)
     pressure[i] = unknown[i] >= 0              ? solution[unknown[i]]

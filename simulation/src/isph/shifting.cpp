@@ -14,17 +14,15 @@ double shifting_flow_factor(const Particles& p, const std::vector<Vec3>& u, doub
   return std::min(1.0, std::sqrt(umax2) * dt / (kShiftingRestFraction * c.config.cfl * c.kernel.h()));
 }
 
-void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u,
-                     const std::vector<std::uint8_t>& surface, const std::vector<Mat3>* L, const StepContext& c,
-                     double dt, std::vector<Vec3f>& shift, std::vector<Vec3f>& du) {
+void shift_particles(const Particles& p, std::span<Vec3> x, std::vector<Vec3>& u,
+                     const std::vector<std::uint8_t>& surface, std::span<const Mat3> L, const StepContext& c,
+                     double dt, std::span<Vec3f> shift, std::span<Vec3f> du) {
   const auto N = static_cast<std::int64_t>(p.size());
   const double h = c.kernel.h();
   const double scale = c.config.shifting_scaled_by_flow ? shifting_flow_factor(p, u, dt, c) : 1.0;
   if (scale == 0.0) return;
   const double coefficient = c.config.shifting_coefficient * scale * h * h;
   const double max_shift = 0.2 * h;
-  shift.resize(p.size());
-  du.resize(p.size());
   // One pass over each particle's neighbours (cache-warm for the second loop): the shift from ∇C_i, then the
   // Taylor step of its velocity, both at the unshifted positions; applied to every particle afterwards.
 #pragma omp parallel for schedule(dynamic, 1024)
@@ -54,8 +52,8 @@ void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>
     // Taylor step of the velocity, u' = u + (δr·∇)u: Σ_j V (u_j − u_i) (∇W_ij·δr), with ∇u at the unshifted positions.
     Vec3 dir_derivative{};
     Vec3 drl = dr;
-    if (L) {  // (L∇W)·δr = ∇W·(Lᵀδr)
-      const Mat3& m = (*L)[i];
+    if (!L.empty()) {  // (L∇W)·δr = ∇W·(Lᵀδr)
+      const Mat3& m = L[i];
       drl = Vec3{m[0] * dr.x + m[3] * dr.y + m[6] * dr.z, m[1] * dr.x + m[4] * dr.y + m[7] * dr.z,
                  m[2] * dr.x + m[5] * dr.y + m[8] * dr.z};
     }

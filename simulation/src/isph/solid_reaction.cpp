@@ -7,7 +7,7 @@ namespace inundate::sim::isph {
 // and the fluid's acceleration from it is −g_is/ρ0. The force on particle i is therefore −V g_is
 // (m_i = ρ0 V) and its reaction on solid particle s is +V g_is.
 // The viscous term of predict_velocity for the same pair, ρ0 V A_is ν_is (u_i − u_s), likewise.
-void solid_reaction_forces(const Particles& p, const std::vector<double>& pressure, const std::vector<Mat3>& L,
+void solid_reaction_forces(const Particles& p, std::span<const double> pressure, std::span<const Mat3> L,
                            const std::vector<std::uint8_t>& surface, bool corrected_interior,
                            const std::vector<Vec3>& u_star, const std::vector<double>& nu_t, double dt,
                            const StepContext& c, std::vector<Vec3>& force) {

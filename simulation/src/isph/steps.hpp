@@ -3,6 +3,7 @@
 // neighbour list (private to simulation/). V_j = dx^d for every particle (incompressible, ρ = ρ0).
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "inundate/simulation/isph/config.hpp"
@@ -47,11 +48,9 @@ using Mat3 = SymmetricMatrix3;
 //  - the free surface (bit 1 of `surface`): a fluid particle with n_i < β n0 whose neighbourhood is also
 //    lopsided, |Σ_j V ∇W_ij| > 0.25 of a flat surface's value — so that fluid which merely expanded a little in
 //    the bulk does not switch to p = 0 — or with n_i < 0.8 n0 whatever its neighbourhood (spray, thin films);
-//  - for fluid particles the bracket of Bonet & Lok's (1999) correction, M_i = Σ_j V ∇W_ij ⊗ (x_j − x_i), in
-//    `bracket` (symmetric, summed as such; gradient_correction inverts it in place).
 // Returns the count of fluid particles flagged free surface.
 std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<double>& n,
-                         std::vector<std::uint8_t>& surface, std::vector<Mat3>& bracket);
+                         std::vector<std::uint8_t>& surface);
 
 // The rest of the free surface after kernel_sums: every connected group of interior fluid must touch it (else its
 // sparsest particle is anchored at p = 0), and fluid particles with a free-surface neighbour get bit 2 ("near the
@@ -59,11 +58,34 @@ std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<d
 std::int64_t complete_free_surface(const Particles& p, const std::vector<double>& n, const StepContext& c,
                                    std::vector<std::uint8_t>& surface);
 
-// Bonet & Lok (1999) correction matrix L_i = M_i⁻¹ (M_i from kernel_sums, replaced in place), the eigenvalues of M_i
-// held at or above 0.4 so that sparse supports (spray, corners) are not amplified without bound. Computed for fluid
-// particles with `select[i] != 0` (all fluid when `select` is empty); identity elsewhere.
-void gradient_correction(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& select,
-                         std::vector<Mat3>& L);
+// The bracket of Bonet & Lok's (1999) correction, M_i = Σ_j V ∇W_ij ⊗ (x_j − x_i) = −V Σ_j F(r_ij) x_ij ⊗ x_ij,
+// summed pair by pair as its upper triangle (it is symmetric), in one order wherever it is summed.
+struct CorrectionBracket {
+  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  void add(const Vec3& xij, double f, double volume, bool three_d) {
+    const Vec3 gv = xij * (f * volume);
+    xx -= gv.x * xij.x;
+    xy -= gv.x * xij.y;
+    yy -= gv.y * xij.y;
+    if (three_d) {
+      xz -= gv.x * xij.z;
+      yz -= gv.y * xij.z;
+      zz -= gv.z * xij.z;
+    }
+  }
+  Mat3 matrix() const { return Mat3{xx, xy, xz, xy, yy, yz, xz, yz, zz}; }
+};
+
+// L = M⁻¹ with the eigenvalues of M held at or above kCorrectionFloor, so that sparse supports (spray, corners) are
+// not amplified without bound (the d×d block of M; identity beyond it).
+inline constexpr double kCorrectionFloor = 0.4;
+Mat3 bounded_inverse(const Mat3& m, int d, double floor);
+
+// Bonet & Lok (1999) correction matrices L_i = bounded_inverse(M_i), for fluid particles with `select[i] & 1` (all
+// fluid when `select` is empty); identity elsewhere. Only the steps after the pressure solve use L: computed then,
+// it lives in the spent system's block. (Without bodies the corrector computes L itself, in its own pair loop.)
+void correction_matrices(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& select,
+                         std::span<Mat3> L);
 
 // Smagorinsky eddy viscosity ν_t = (C_s Δx)² √(2 S:S) (METHODS.md, "Turbulence").
 void smagorinsky_viscosity(const Particles& p, const StepContext& c, std::vector<double>& nu_t);
@@ -118,7 +140,7 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
 // gauges only).
 void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unknown,
                       const std::vector<double>& solution, const std::vector<Vec3>& u_star, const StepContext& c,
-                      double dt, std::vector<double>& pressure);
+                      double dt, std::span<double> pressure);
 
 // ∇p_i: symmetric form Σ_j V (p_i + p_j) ∇W_ij (momentum conserving, always repulsive), scaled to the
 // lattice; with kernel gradient correction on, the first-order-exact difference form L_i Σ_j V (p_j − p_i) ∇W_ij.
@@ -128,7 +150,9 @@ void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unkno
 // Solid neighbours take their mirror value p_i + ρ0 c_is (solid_pressure_offset), with the particle's own u*.
 // Applied at once (Asai et al. 2012, step 3): u ← u* − (Δt/ρ0) ∇pⁿ⁺¹ for the fluid particles, `u` holding u* on
 // entry (each particle reads only its own u*, so the update is in place and no array holds ∇p).
-void apply_pressure_gradient(const Particles& p, const std::vector<double>& pressure, const std::vector<Mat3>& L,
+// With `L_given` false the correction matrices are summed in the same pair loop and written to L (as
+// correction_matrices would, bit for bit), sparing a pass over the pairs.
+void apply_pressure_gradient(const Particles& p, std::span<const double> pressure, std::span<Mat3> L, bool L_given,
                              const std::vector<std::uint8_t>& surface, bool corrected_interior, double dt,
                              const StepContext& c, std::vector<Vec3>& u);
 
@@ -139,7 +163,7 @@ void apply_pressure_gradient(const Particles& p, const std::vector<double>& pres
 // equal and opposite to what the fluid received, pair by pair; with the corrected difference form the pressure
 // part is the symmetric form of the same pressures (see solid_reaction.cpp). N; per metre of thickness in 2D.
 // Zero for every other particle.
-void solid_reaction_forces(const Particles& p, const std::vector<double>& pressure, const std::vector<Mat3>& L,
+void solid_reaction_forces(const Particles& p, std::span<const double> pressure, std::span<const Mat3> L,
                            const std::vector<std::uint8_t>& surface, bool corrected_interior,
                            const std::vector<Vec3>& u_star, const std::vector<double>& nu_t, double dt,
                            const StepContext& c, std::vector<Vec3>& force);
@@ -151,10 +175,11 @@ void solid_reaction_forces(const Particles& p, const std::vector<double>& pressu
 // constant form keeps shifting the particles off the lattice that the pressure holds them on: a still tank
 // (2D, 20 layers) reaches 3.8e-3 m/s by 3 s, 0.36 m/s by 5 s and leaves the tank at 8.5 s (measured
 // 2026-12-17); scaled, it stays under 1.7e-3 m/s for 14 s.
-// `shift` and `du` are work arrays (kept by the caller between steps; in single precision: see Vec3f).
-void shift_particles(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u,
-                     const std::vector<std::uint8_t>& surface, const std::vector<Mat3>* L, const StepContext& c,
-                     double dt, std::vector<Vec3f>& shift, std::vector<Vec3f>& du);
+// L empty: uncorrected gradients. `shift` and `du` are work arrays of one entry per particle (in single precision:
+// see Vec3f).
+void shift_particles(const Particles& p, std::span<Vec3> x, std::vector<Vec3>& u,
+                     const std::vector<std::uint8_t>& surface, std::span<const Mat3> L, const StepContext& c,
+                     double dt, std::span<Vec3f> shift, std::span<Vec3f> du);
 
 // min(1, |u|max Δt / (ε cfl h)) over the fluid particles, ε = kShiftingRestFraction: full strength once the
 // fastest particle covers ε of the CFL distance in a step, fading to none as the water comes to rest. With
@@ -169,9 +194,9 @@ double shifting_flow_factor(const Particles& p, const std::vector<Vec3>& u, doub
 // x that still approach each other exchanges the part (1 + e)/2 of their approach velocity along the line between
 // them, e = kCollisionRestitution, each particle summing its pairs at once (Jacobi). Equal masses: momentum is
 // conserved pair by pair, and a pair's kinetic energy only falls. Positions follow by Δt times the velocity change.
-// `du` is a work array. Returns the number of fluid particles that collided.
+// `du` is a work array of one entry per particle. Returns the number of fluid particles that collided.
 inline constexpr double kCollisionRestitution = 0.2;
-std::int64_t collide_close_pairs(const Particles& p, std::vector<Vec3>& x, std::vector<Vec3>& u, const StepContext& c,
-                                 double dt, std::vector<Vec3f>& du);
+std::int64_t collide_close_pairs(const Particles& p, std::span<Vec3> x, std::vector<Vec3>& u, const StepContext& c,
+                                 double dt, std::span<Vec3f> du);
 
 }  // namespace inundate::sim::isph

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
+#include <span>
 #include <vector>
 
 #include "inundate/simulation/vec3.hpp"
@@ -100,11 +101,12 @@ CellGrid build_cell_grid(const std::vector<Vec3>& x, double cell, int dimension)
 
 // All pairs closer than `radius` (strictly); the grid's cells may be smaller than the radius. With `owners`:
 // owners[i] == 0 gives particle i an empty row (it still appears in the rows of its neighbours), 1 a full row, 2 a
-// row of only the neighbours j with owners[j] == 1. `scratch` (optional) is a work array of the caller's (the
-// positions in the grid's order are copied into it), so that the search needs no memory of its own for them.
+// row of only the neighbours j with owners[j] == 1. `scratch` (optional, one entry per particle) is a work array of
+// the caller's (the positions in the grid's order are copied into it), so that the search needs no memory of its
+// own for them.
 void build_neighbour_list(const std::vector<Vec3>& x, const CellGrid& grid, double radius, int dimension,
                           NeighbourList& out, const std::vector<std::uint8_t>* owners = nullptr,
-                          std::vector<Vec3>* scratch = nullptr);
+                          std::span<Vec3> scratch = {});
 
 // Order that sorts particles by cell (for memory locality); feed to Particles::permute.
 std::vector<std::uint32_t> cell_order(const CellGrid& grid);

@@ -63,7 +63,7 @@ struct CoupledStepReport {
 // body's motion ejects it through the wall (measured in eti_dam_break). Returns the number moved.
 std::int64_t keep_fluid_out_of_solids(const Particles& p, const std::vector<RigidBody>& bodies,
                                       std::span<const StaticDistance* const> statics, double clearance,
-                                      std::vector<Vec3>& x, std::vector<Vec3>& u);
+                                      std::span<Vec3> x, std::vector<Vec3>& u);
 
 // Largest Δt of the fluid's limits with the bodies' surface speeds in the CFL condition as well
 // (Δt ≤ cfl h / max|v + ω × r| over the body particles).

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -66,7 +67,8 @@ class IsphSolver {
   // Neighbour list of the particle positions at the start of the last step (for gauges); dummy particles have
   // empty rows (they appear in their neighbours' rows).
   const NeighbourList& neighbours() const { return list_; }
-  // The pressure Poisson system of the last step (rows: the unknown fluid particles in particle order).
+  // The pressure Poisson system of the last step (rows: the unknown fluid particles in particle order): its rows'
+  // structure only, since the entries' block holds the arrays of the steps after the solve (post_solve_arrays).
   const PoissonSystem& pressure_system() const { return system_; }
   // Fluid particles flagged free surface in the last step (1/0 per particle).
   const std::vector<std::uint8_t>& free_surface() const { return surface_; }
@@ -77,7 +79,7 @@ class IsphSolver {
   // Called in each step after the corrector and shifting, before the failure checks, with the fluid's new
   // positions and velocities (all particles' arrays; change fluid entries only): a constraint that keeps fluid
   // out of moving solids (fluid_coupling.hpp). Empty: none.
-  using PositionConstraint = std::function<void(const Particles&, std::vector<Vec3>& x, std::vector<Vec3>& u)>;
+  using PositionConstraint = std::function<void(const Particles&, std::span<Vec3> x, std::vector<Vec3>& u)>;
   void set_position_constraint(PositionConstraint c) { constraint_ = std::move(c); }
 
  private:
@@ -97,15 +99,21 @@ class IsphSolver {
   std::vector<Vec3> wall_accel_;        // log-law bed friction (config.wall_function), else empty
   std::vector<std::uint8_t> in_band_;
   std::vector<Vec3> body_force_;
-  // Kept between steps too, so that no step pays for fresh pages (at 10^6 particles the page faults of
-  // these arrays took 0.3 s a step): the correction matrices, the new positions and pressures, the shifts' velocity steps.
-  std::vector<isph::SymmetricMatrix3> L_;
-  std::vector<Vec3> x_new_;
-  std::vector<double> pressure_;
   std::vector<std::uint8_t> bad_;
-  std::vector<Vec3f> shift_, shift_du_;  // the shifts and their velocity steps (the collisions' too)
   PositionConstraint constraint_;
   PoissonSystem system_;
+
+  // The arrays that only the steps after the pressure solve use, in the spent system's block (so the peak holds
+  // the larger of the system and these, not both; at 10^6 particles 104 bytes a particle): the new pressures, the
+  // correction matrices, the new positions, the shifts and their velocity steps (the collisions' too; empty when
+  // off). Valid until the next step's neighbour search.
+  struct PostSolveArrays {
+    std::span<double> pressure;
+    std::span<isph::SymmetricMatrix3> L;
+    std::span<Vec3> x_new;
+    std::span<Vec3f> shift, du;
+  };
+  PostSolveArrays post_solve_arrays(std::size_t n);
 };
 
 }  // namespace inundate::sim
