@@ -4,7 +4,9 @@
 // than Jacobi (the smooth error is what Jacobi-CG spends its iterations on).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "inundate/simulation/pressure_solver.hpp"
@@ -92,4 +94,39 @@ TEST(PressureSolvers, FarColumnsAreEscapedAndMultiplyExactly) {
     expected[cols[k]] += vals[k] * in[rows[k]];
   }
   for (std::int32_t i = 0; i < n; ++i) ASSERT_DOUBLE_EQ(out[i], expected[i]) << "row " << i;
+}
+
+// The entries' block is lent to other arrays once the system is spent, and a new assembly lays its entries out
+// again in it: what the borrower wrote is gone, the new entries multiply as a fresh system's do.
+TEST(PressureSolvers, SpentEntriesBlockIsLentAndRefilled) {
+  PoissonSystem s = grid_laplacian(16);
+  std::vector<double> in(static_cast<std::size_t>(s.rows()), 1.0), before, after;
+  multiply(s, in, before);
+  const std::int64_t slots = s.slots();
+  WorkBuffer& spent = s.lend_storage();
+  EXPECT_EQ(s.slots(), 0);
+  spent.reserve(WorkBuffer::bytes_for<double>(4096));  // larger than the entries: a new block
+  for (double& v : spent.array<double>(0, 4096)) v = -7.0;
+  PoissonSystem fresh = grid_laplacian(16);
+  s.reset_slots(slots);
+  std::copy(fresh.step(), fresh.step() + slots, s.step());
+  std::copy(fresh.value(), fresh.value() + slots, s.value());
+  multiply(s, in, after);
+  EXPECT_EQ(before, after);
+}
+
+TEST(WorkBuffer, GrowsKeepingTheBytesAskedForAndAlignsArrays) {
+  WorkBuffer b;
+  b.reserve(128);
+  auto first = b.array<std::int32_t>(0, 32);
+  for (int k = 0; k < 32; ++k) first[k] = k;
+  b.reserve(1 << 20, 64);  // the first 16 ints kept
+  EXPECT_GE(b.capacity(), std::size_t{1} << 20);
+  auto again = b.array<std::int32_t>(0, 16);
+  for (int k = 0; k < 16; ++k) EXPECT_EQ(again[k], k);
+  EXPECT_EQ(WorkBuffer::bytes_for<double>(9), 128u);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(b.array<double>(128, 4).data()) % WorkBuffer::kAlign, 0u);
+  const std::size_t capacity = b.capacity();
+  b.reserve(1000);  // smaller: nothing changes
+  EXPECT_EQ(b.capacity(), capacity);
 }
