@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace inundate::sim {
 
@@ -35,6 +36,38 @@ std::vector<Vec3> contact_impulse_per_body(const BodySystem& bodies) {
   return J;
 }
 
+namespace {
+
+// The solid nearest to being entered at y: the least of (signed distance − clearance) over the bodies near y and
+// the statics, with that solid's outward normal and surface velocity at y.
+struct SolidGap {
+  double gap = std::numeric_limits<double>::infinity();
+  Vec3 normal{};
+  Vec3 velocity{};
+};
+SolidGap solid_gap(const Vec3& y, const std::vector<RigidBody>& bodies, std::span<const StaticDistance* const> statics,
+                   double clearance, bool with_normal) {
+  SolidGap g;
+  for (const RigidBody& b : bodies) {
+    const double reach = b.bounding_radius + clearance;
+    if (norm2(y - b.position) > reach * reach) continue;
+    const Vec3 local = b.to_body(y);
+    const double d = b.shape->signed_distance(local) - clearance;
+    if (d >= g.gap) continue;
+    g.gap = d;
+    if (with_normal) g.normal = rotate(b.orientation, b.shape->normal(local)), g.velocity = b.point_velocity(y);
+  }
+  for (const StaticDistance* s : statics) {
+    const double d = s->signed_distance(y) - clearance;
+    if (d >= g.gap) continue;
+    g.gap = d;
+    if (with_normal) g.normal = s->normal(y), g.velocity = Vec3{};
+  }
+  return g;
+}
+
+}  // namespace
+
 std::int64_t keep_fluid_out_of_solids(const Particles& p, const std::vector<RigidBody>& bodies,
                                       std::span<const StaticDistance* const> statics, double clearance,
                                       std::span<Vec3> x, std::vector<Vec3>& u) {
@@ -43,6 +76,10 @@ std::int64_t keep_fluid_out_of_solids(const Particles& p, const std::vector<Rigi
 #pragma omp parallel for schedule(static) reduction(+ : moved)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
+    if (solid_gap(x[i], bodies, statics, clearance, false).gap >= 0.0) continue;
+    ++moved;
+    const Vec3 wanted = x[i], velocity = u[i];
+    // Out along each solid's normal in turn (it keeps its motion along the surface).
     for (const RigidBody& b : bodies) {
       if (norm2(x[i] - b.position) > (b.bounding_radius + clearance) * (b.bounding_radius + clearance)) continue;
       const Vec3 local = b.to_body(x[i]);
@@ -52,7 +89,6 @@ std::int64_t keep_fluid_out_of_solids(const Particles& p, const std::vector<Rigi
       x[i] += n * (clearance - d);
       const double vn = dot(u[i] - b.point_velocity(x[i]), n);
       if (vn < 0.0) u[i] -= n * vn;
-      ++moved;
     }
     for (const StaticDistance* s : statics) {
       const double d = s->signed_distance(x[i]);
@@ -61,8 +97,24 @@ std::int64_t keep_fluid_out_of_solids(const Particles& p, const std::vector<Rigi
       x[i] += n * (clearance - d);
       const double vn = dot(u[i], n);
       if (vn < 0.0) u[i] -= n * vn;
-      ++moved;
     }
+    // In the wedge between a body and the floor it rests on, the body's normal can point into the floor and the
+    // floor's back into the body: the particle ended inside the body (eti_dam_break: −1.8×10⁷ Pa there, and the run
+    // diverged at t = 0.296 s). Such a particle, if it started clear, stops instead where its path first comes within
+    // the clearance of a solid (bisection on the path), which is outside every solid at once.
+    if (solid_gap(x[i], bodies, statics, clearance, false).gap >= -1e-3 * clearance) continue;
+    const Vec3 from = p.position[i];
+    if (solid_gap(from, bodies, statics, clearance, false).gap < 0.0) continue;
+    double lo = 0.0, hi = 1.0;
+    for (int k = 0; k < 30; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (solid_gap(from + (wanted - from) * mid, bodies, statics, clearance, false).gap >= 0.0 ? lo : hi) = mid;
+    }
+    const SolidGap entered = solid_gap(from + (wanted - from) * hi, bodies, statics, clearance, true);
+    x[i] = from + (wanted - from) * lo;
+    u[i] = velocity;
+    const double vn = dot(u[i] - entered.velocity, entered.normal);
+    if (vn < 0.0) u[i] -= entered.normal * vn;
   }
   return moved;
 }
