@@ -5,7 +5,10 @@
 //    penetration of walls or other bodies beyond 0.1Δx, and the total energy (fluid kinetic + potential + bodies)
 //    never rises by more than the stated tolerance of the discrete energy measure.
 // Both use the symmetric (momentum-conserving) pressure gradient: solver.kernel_gradient_correction: false
-// (see README, "Debris bodies": the reaction of the corrected difference form is not the surface pressure force).
+// (see README, "Debris bodies": the reaction of the corrected difference form is not the surface pressure force),
+// and the collision of close fluid pairs, solver.collision_distance: 0.8, the setting for flows with debris (without
+// it the dam break fails at CFL 0.2, a clump in the pit between the second box and the wall blowing up, and the
+// floating box settles 5–6% high).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -57,6 +60,7 @@ scenarios::Scenario base_2d(double dx, double duration) {
   s.duration = duration;
   s.gravity = {0, -9.81, 0};
   s.solver.kernel_gradient_correction = false;
+  s.solver.collision_distance = 0.8;
   return s;
 }
 
@@ -107,7 +111,7 @@ sim::CoupledStepReport step_or_explain(sim::IsphSolver& solver, sim::Particles& 
 // Box 100 mm × 50 mm (width × height; a flat box is upright-stable at half density, a square one is not),
 // density 500, released with a draft of 15 mm (30% of its height) in a tank 0.3 m wide with 0.1 m of water;
 // Δx = 5 mm (the body's height / 10) so that the test runs in minutes on two shared cores.
-TEST(eti_buoyancy, DISABLED_BoxOfDensity500FloatsAtHalfItsHeight) {
+TEST(eti_buoyancy, BoxOfDensity500FloatsAtHalfItsHeight) {
   const auto t0 = std::chrono::steady_clock::now();
   const double dx = 5e-3, W = 0.3, H = 0.1, bw = 0.1, bh = 0.05, draft0 = 0.015, rho_b = 500.0;
   scenarios::Scenario s = base_2d(dx, 3.0);
@@ -162,28 +166,24 @@ TEST(eti_buoyancy, DISABLED_BoxOfDensity500FloatsAtHalfItsHeight) {
   EXPECT_LT(speed_max_late, 0.01);  // at rest: slower than 1 cm/s (the initial release is at ~0.05 m/s)
 }
 
-// Dam break carrying boxes: tank 0.3 m × 0.2 m, water column 0.08 m × 0.08 m at the left, two boxes 50 × 25 mm
-// (density 800) on the floor downstream, Δx = 2.5 mm; 0.5 s (the front reaches the boxes, pushes them into
-// each other and against the right wall).
-TEST(eti_dam_break, DISABLED_TwoBoxesCarriedStableNoPenetrationEnergyNeverRises) {
+namespace {
+
+// Runs a dam break carrying boxes to its duration and checks validation 6: no penetration beyond 0.1 Δx, the total
+// energy never above its lowest earlier value by more than 1% of `released` (the energy the column can release),
+// and the first box carried at least 20 mm.
+void dam_break_with_boxes(const scenarios::Scenario& s, double released, const char* label) {
   const auto t0 = std::chrono::steady_clock::now();
-  const double dx = 2.5e-3, W = 0.3, Hc = 0.08, Lc = 0.08;
-  scenarios::Scenario s = base_2d(dx, 0.5);
-  s.scene = {tank_node(W, 0.2), water_node(0, Lc, Hc),
-             box_body("a", {0.14, 0, 0}, {0.19, 0.025, 0}, 800.0),
-             box_body("b", {0.21, 0, 0}, {0.26, 0.025, 0}, 800.0)};
+  const double dx = s.dx;
   auto seed = geometry::seed_particles(s);
   sim::Particles& p = seed.particles;
   sim::IsphSolver solver(tools::make_isph_config(s, seed));
   tools::DebrisSetup debris = tools::make_debris_setup(s, p);
   ASSERT_EQ(debris.system->bodies().size(), 2u);
   sim::update_body_particles(debris.system->bodies(), debris.frames, p);
-  const double m = s.fluid.density * dx * dx;
-  const sim::Vec3 g{0, -9.81, 0};
+  const double m = s.fluid.density * std::pow(dx, s.dimension);
+  const sim::Vec3 g{s.gravity[0], s.gravity[1], s.gravity[2]};
   const double e0 = total_energy(p, *debris.system, m, g);
-  // Energy scale: the potential energy the column can release, ρ g Lc Hc²/2 (J per metre).
-  const double released = s.fluid.density * 9.81 * Lc * Hc * Hc * 0.5;
-  double lowest = e0, rise_max = 0.0, rise_time = 0.0, penetration_max = -1e300, moved = 0.0;
+  double lowest = e0, rise_max = 0.0, rise_time = 0.0, penetration_max = -1e300;
   const sim::Vec3 start = debris.system->bodies()[0].position;
   sim::PhaseTimes times;
   double t = 0.0;
@@ -196,21 +196,61 @@ TEST(eti_dam_break, DISABLED_TwoBoxesCarriedStableNoPenetrationEnergyNeverRises)
     if (e - lowest > rise_max) rise_max = e - lowest, rise_time = t;
     lowest = std::min(lowest, e);
     penetration_max = std::max(penetration_max, deepest_penetration(*debris.system, debris.statics));
-    if (std::floor(t / 0.1) > std::floor((t - r.fluid.dt) / 0.1))
-      std::printf("  t = %.2f s: E - E0 %.4g J/m, rise max %.3g, penetration max %.3g dx, body a at (%.3f, %.3f)\n", t,
-                  e - e0, rise_max, penetration_max / dx, debris.system->bodies()[0].position.x,
-                  debris.system->bodies()[0].position.y);
+    if (std::floor(t / 0.1) > std::floor((t - r.fluid.dt) / 0.1)) {
+      const sim::Vec3 a = debris.system->bodies()[0].position;
+      std::printf("  t = %.2f s: E - E0 %.4g J%s, rise max %.3g, penetration max %.3g dx, body a at (%.3f, %.3f, %.3f)\n",
+                  t, e - e0, s.dimension == 2 ? "/m" : "", rise_max, penetration_max / dx, a.x, a.y, a.z);
+    }
   }
-  moved = norm(debris.system->bodies()[0].position - start);
+  const double moved = norm(debris.system->bodies()[0].position - start);
   const double e1 = total_energy(p, *debris.system, m, g);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double tolerance = 0.01 * released;
-  std::printf("eti_dam_break: penetration max %.3g m = %.3f dx (threshold 0.1 dx); energy rise max %.4g J/m at t = %.3f s "
-              "= %.3f%% of the releasable %.4g J/m (tolerance 1%%); E0 %.4g, E_end %.4g J/m; body a moved %.3f m; "
-              "%lld steps, %.0f s\n",
-              penetration_max, penetration_max / dx, rise_max, rise_time, 100.0 * rise_max / released, released, e0,
-              e1, moved, static_cast<long long>(step), seconds);
+  const char* unit = s.dimension == 2 ? "J/m" : "J";
+  std::printf("%s: penetration max %.3g m = %.3f dx (threshold 0.1 dx); energy rise max %.4g %s at t = %.3f s "
+              "= %.3f%% of the releasable %.4g %s (tolerance 1%%); E0 %.4g, E_end %.4g %s; body a moved %.3f m; "
+              "%zu particles, %lld steps, %.0f s\n",
+              label, penetration_max, penetration_max / dx, rise_max, unit, rise_time, 100.0 * rise_max / released,
+              released, unit, e0, e1, unit, moved, p.size(), static_cast<long long>(step), seconds);
   EXPECT_LT(penetration_max, 0.1 * dx);
   EXPECT_LT(rise_max, tolerance);
   EXPECT_GT(moved, 0.02);  // the flow carried the body (not a test that cannot fail)
+}
+
+}  // namespace
+
+// Dam break carrying boxes: tank 0.3 m × 0.2 m, water column 0.08 m × 0.08 m at the left, two boxes 50 × 25 mm
+// (density 800) on the floor downstream, Δx = 2.5 mm (the body's length / 20, the seed's scale); 0.5 s (the front
+// reaches the boxes, pushes them into each other and against the right wall).
+TEST(eti_dam_break, TwoBoxesCarriedStableNoPenetrationEnergyNeverRises) {
+  const double dx = 2.5e-3, W = 0.3, Hc = 0.08, Lc = 0.08;
+  scenarios::Scenario s = base_2d(dx, 0.5);
+  s.scene = {tank_node(W, 0.2), water_node(0, Lc, Hc),
+             box_body("a", {0.14, 0, 0}, {0.19, 0.025, 0}, 800.0),
+             box_body("b", {0.21, 0, 0}, {0.26, 0.025, 0}, 800.0)};
+  // Energy scale: the potential energy the column can release, ρ g Lc Hc²/2 (J per metre).
+  dam_break_with_boxes(s, s.fluid.density * 9.81 * Lc * Hc * Hc * 0.5, "eti_dam_break 2D");
+}
+
+// The same in 3D (z up): the tank 75 mm wide, the boxes 50 × 50 × 25 mm in its middle, 12.5 mm from each side wall.
+TEST(eti_dam_break, ThreeDimensionalTwoBoxesCarriedStableNoPenetrationEnergyNeverRises) {
+  const double dx = 2.5e-3, W = 0.3, B = 0.075, Hc = 0.08, Lc = 0.08;
+  scenarios::Scenario s = base_2d(dx, 0.5);
+  s.dimension = 3;
+  s.gravity = {0, 0, -9.81};
+  scenarios::SceneNode tank;
+  tank.type = scenarios::NodeType::Box;
+  tank.box.min = {0, 0, 0};
+  tank.box.max = {W, B, 0.2};
+  tank.box.hollow = true;
+  tank.box.open_faces = {"zmax"};
+  scenarios::SceneNode water;
+  water.type = scenarios::NodeType::Water;
+  water.water.min = {0, 0, 0};
+  water.water.max = {Lc, B, Hc};
+  const double y0 = 0.5 * (B - 0.05), y1 = 0.5 * (B + 0.05);
+  s.scene = {tank, water, box_body("a", {0.14, y0, 0}, {0.19, y1, 0.025}, 800.0),
+             box_body("b", {0.21, y0, 0}, {0.26, y1, 0.025}, 800.0)};
+  // ρ g B Lc Hc²/2 (J).
+  dam_break_with_boxes(s, s.fluid.density * 9.81 * B * Lc * Hc * Hc * 0.5, "eti_dam_break 3D");
 }

@@ -289,6 +289,9 @@ void Run::seed_and_build_solver() {
   debris_ = make_debris_setup(scenario_, particles_);
   if (!debris_.empty()) {
     sim::update_body_particles(debris_.system->bodies(), debris_.frames, particles_);
+    if (scenario_.solver.collision_distance == 0.0)
+      progress_.warn("the scenario has debris bodies and solver.collision_distance is 0: flows with debris were "
+                     "validated with 0.8 (README, Debris bodies); without it a dam break carrying boxes diverged");
     // Contact points lie midway between the surfaces, within a spacing of the buildings' outer faces.
     if (scenario_.dimension == 3 && !seed_.buildings.empty()) buildings_hit_.emplace(seed_.buildings, 2.0 * scenario_.dx);
   }

@@ -28,6 +28,13 @@ void apply_pressure_gradient(const Particles& p, std::span<const double> pressur
       const Vec3 xij = p.position[i] - p.position[j];
       const double f = c.kernel.gradient_factor(norm(xij));
       if (sum_bracket) bracket.add(xij, f, c.volume, d == 3);
+      if (p.kind[j] == Kind::Body) {  // the normal deceleration along the body's normal (body_pair_pressure_term)
+        const MirrorPressure m = solid_pressure_parts(p, static_cast<std::size_t>(i), j, u[i], dt, c.config);
+        s += body_pair_pressure_term(xij, p.normal[j], f,
+                                     corrected_interior ? m.hydrostatic : 2.0 * pi + m.hydrostatic - surface_pair,
+                                     m.deceleration);
+        continue;
+      }
       const double pj = p.is_water(j)
                             ? pressure[j]  // fluid, or an open-boundary particle's prescribed (Dirichlet) pressure
                             : pi + solid_pressure_offset(p, static_cast<std::size_t>(i), j, u[i], dt, c.config);

@@ -123,6 +123,34 @@ inline double solid_pressure_offset(const Particles& p, std::size_t i, std::size
   return config.density * (dot(g, xsi) + an * dot(xsi, n));
 }
 
+// The two parts of ρ0 c_is: the hydrostatic ρ0 g·x_si and the normal deceleration ρ0 ((u*_i − u_s)/Δt − g)·n_s (x_si·n_s).
+struct MirrorPressure {
+  double hydrostatic = 0.0;
+  double deceleration = 0.0;
+};
+inline MirrorPressure solid_pressure_parts(const Particles& p, std::size_t i, std::size_t s, const Vec3& u_star_i,
+                                           double dt, const IsphConfig& config) {
+  const Vec3 xsi = p.position[s] - p.position[i];
+  const Vec3& n = p.normal[s];
+  const Vec3& g = config.gravity;
+  const double an = dot((u_star_i - p.velocity[s]) / dt - g, n);
+  return {config.density * dot(g, xsi), config.density * an * dot(xsi, n)};
+}
+
+// The pair term of a body particle s in the pressure gradient of fluid particle i, Σ-ready (times F(r_is); V and the
+// lattice scale applied by the caller): the hydrostatic part of the mirror pressure along x_is as any pair's, the
+// normal deceleration along the body's normal n_s only, x_is ↦ n_s (n_s·x_is). A flat face's particles give a normal
+// force either way; at a body's corners, where a fluid particle sees the particles of one face on one side only,
+// the deceleration along x_is pushed it along the face: a dam-break front climbing a box's face left its top corner at
+// 4.4 m/s (the front ran at 1.2 m/s), the energy of the fluid and bodies rose by 3.6% of what the column can release,
+// and a floating box's heave grew instead of decaying (eti_dam_break, eti_buoyancy). Static walls keep the pair
+// direction: normal-only on them, Buchner's run failed (a jet along the wall left the domain at 5.1 m).
+// `base` is the pressure part that the pair's form takes of p_i and the hydrostatic mirror value
+// (p_s − p_i = hydrostatic in the difference form; p_s + p_i − 2 p_surface in the symmetric form).
+inline Vec3 body_pair_pressure_term(const Vec3& x_is, const Vec3& n_s, double F, double base, double deceleration) {
+  return x_is * (F * base) + n_s * (dot(n_s, x_is) * F * deceleration);
+}
+
 // PPE (Asai et al. 2012, step 2): ∇²p_i = (ρ0/Δt) ∇·u*_i + α (ρ0 − ρ*_i)/Δt², with
 // ρ*_i = ρⁿ_i (1 − Δt ∇·u*_i) (linearised continuity), on the fluid particles that are not on the free
 // surface (p = config.surface_pressure there). Solid neighbours enter with their mirror value (solid_pressure_offset), open-boundary
