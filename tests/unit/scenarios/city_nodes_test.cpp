@@ -2,6 +2,8 @@
 // city scenarios (crs, origin, section, particle_limit): defaults, round trip, overrides and bad input.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "scenario_test_support.hpp"
 
 namespace inundate::scenarios {
@@ -134,6 +136,11 @@ TEST(CityNodes, ADefaultCityParsesWithEveryDefault) {
   EXPECT_EQ(terrain.source, TerrainSource::Raster);
   EXPECT_EQ(terrain.file, "dem/tokyo.tif");
   EXPECT_EQ(resolve_path(s, terrain.file), "/data/city/dem/tokyo.tif");
+  {  // a scenario named without a folder (`inundate run city.yaml` in its own folder): relative to the current one
+    Scenario bare = s;
+    bare.source_file = "city.yaml";
+    EXPECT_EQ(resolve_path(bare, terrain.file), (std::filesystem::current_path() / "dem/tokyo.tif").lexically_normal().string());
+  }
   EXPECT_EQ(terrain.source_crs, "");
   EXPECT_EQ(terrain.band, 1);
   EXPECT_EQ(terrain.sampling, Sampling::Bilinear);
