@@ -26,20 +26,21 @@ using namespace inundate;
 
 namespace {
 
-scenarios::SceneNode tank_node(double W, double Ht) {
+// A tank open at the top with its inner cavity from the origin to `max` (2D: x, y up; 3D: z up), and water in it.
+scenarios::SceneNode tank_node(scenarios::Vec max, int dimension) {
   scenarios::SceneNode tank;
   tank.type = scenarios::NodeType::Box;
   tank.box.min = {0, 0, 0};
-  tank.box.max = {W, Ht, 0};
+  tank.box.max = max;
   tank.box.hollow = true;
-  tank.box.open_faces = {"ymax"};
+  tank.box.open_faces = {dimension == 3 ? "zmax" : "ymax"};
   return tank;
 }
-scenarios::SceneNode water_node(double x0, double x1, double H) {
+scenarios::SceneNode water_node(scenarios::Vec min, scenarios::Vec max) {
   scenarios::SceneNode water;
   water.type = scenarios::NodeType::Water;
-  water.water.min = {x0, 0, 0};
-  water.water.max = {x1, H, 0};
+  water.water.min = min;
+  water.water.max = max;
   return water;
 }
 scenarios::SceneNode box_body(const std::string& name, scenarios::Vec lo, scenarios::Vec hi, double density) {
@@ -110,12 +111,13 @@ sim::CoupledStepReport step_or_explain(sim::IsphSolver& solver, sim::Particles& 
 
 // Box 100 mm × 50 mm (width × height; a flat box is upright-stable at half density, a square one is not),
 // density 500, released with a draft of 15 mm (30% of its height) in a tank 0.3 m wide with 0.1 m of water;
-// Δx = 5 mm (the body's height / 10) so that the test runs in minutes on two shared cores.
+// Δx = 5 mm (the body's height / 10) so that the test runs in seconds on two shared cores; 4 s, the draft and the
+// speed taken over the last second.
 TEST(eti_buoyancy, BoxOfDensity500FloatsAtHalfItsHeight) {
   const auto t0 = std::chrono::steady_clock::now();
   const double dx = 5e-3, W = 0.3, H = 0.1, bw = 0.1, bh = 0.05, draft0 = 0.015, rho_b = 500.0;
-  scenarios::Scenario s = base_2d(dx, 3.0);
-  s.scene = {tank_node(W, 0.25), water_node(0, W, H),
+  scenarios::Scenario s = base_2d(dx, 4.0);
+  s.scene = {tank_node({W, 0.25, 0}, 2), water_node({0, 0, 0}, {W, H, 0}),
              box_body("float", {0.5 * (W - bw), H - draft0, 0}, {0.5 * (W + bw), H - draft0 + bh, 0}, rho_b)};
   auto seed = geometry::seed_particles(s);
   sim::Particles& p = seed.particles;
@@ -127,7 +129,7 @@ TEST(eti_buoyancy, BoxOfDensity500FloatsAtHalfItsHeight) {
   double t = 0.0, draft_sum = 0.0, speed_max_late = 0.0, angle_max = 0.0;
   int samples = 0;
   std::int64_t step = 0;
-  const double average_from = 2.0;
+  const double average_from = 3.0;  // the last second: the heave decays from ±3 mm at 0.5 s to ±0.4 mm at 2.5 s
   while (t < s.duration) {
     const double dt = sim::coupled_time_step(solver, p);
     const sim::CoupledStepReport r = step_or_explain(solver, p, debris, dt, step++, times, t);
@@ -225,7 +227,7 @@ void dam_break_with_boxes(const scenarios::Scenario& s, double released, const c
 TEST(eti_dam_break, TwoBoxesCarriedStableNoPenetrationEnergyNeverRises) {
   const double dx = 2.5e-3, W = 0.3, Hc = 0.08, Lc = 0.08;
   scenarios::Scenario s = base_2d(dx, 0.5);
-  s.scene = {tank_node(W, 0.2), water_node(0, Lc, Hc),
+  s.scene = {tank_node({W, 0.2, 0}, 2), water_node({0, 0, 0}, {Lc, Hc, 0}),
              box_body("a", {0.14, 0, 0}, {0.19, 0.025, 0}, 800.0),
              box_body("b", {0.21, 0, 0}, {0.26, 0.025, 0}, 800.0)};
   // Energy scale: the potential energy the column can release, ρ g Lc Hc²/2 (J per metre).
@@ -238,18 +240,8 @@ TEST(eti_dam_break, ThreeDimensionalTwoBoxesCarriedStableNoPenetrationEnergyNeve
   scenarios::Scenario s = base_2d(dx, 0.5);
   s.dimension = 3;
   s.gravity = {0, 0, -9.81};
-  scenarios::SceneNode tank;
-  tank.type = scenarios::NodeType::Box;
-  tank.box.min = {0, 0, 0};
-  tank.box.max = {W, B, 0.2};
-  tank.box.hollow = true;
-  tank.box.open_faces = {"zmax"};
-  scenarios::SceneNode water;
-  water.type = scenarios::NodeType::Water;
-  water.water.min = {0, 0, 0};
-  water.water.max = {Lc, B, Hc};
   const double y0 = 0.5 * (B - 0.05), y1 = 0.5 * (B + 0.05);
-  s.scene = {tank, water, box_body("a", {0.14, y0, 0}, {0.19, y1, 0.025}, 800.0),
+  s.scene = {tank_node({W, B, 0.2}, 3), water_node({0, 0, 0}, {Lc, B, Hc}), box_body("a", {0.14, y0, 0}, {0.19, y1, 0.025}, 800.0),
              box_body("b", {0.21, y0, 0}, {0.26, y1, 0.025}, 800.0)};
   // ρ g B Lc Hc²/2 (J).
   dam_break_with_boxes(s, s.fluid.density * 9.81 * B * Lc * Hc * Hc * 0.5, "eti_dam_break 3D");

@@ -29,10 +29,12 @@ void apply_pressure_gradient(const Particles& p, std::span<const double> pressur
       const double f = c.kernel.gradient_factor(norm(xij));
       if (sum_bracket) bracket.add(xij, f, c.volume, d == 3);
       if (p.kind[j] == Kind::Body) {  // the normal deceleration along the body's normal (body_pair_pressure_term)
-        const MirrorPressure m = solid_pressure_parts(p, static_cast<std::size_t>(i), j, u[i], dt, c.config);
+        const MirrorTerms m = mirror_terms(p, static_cast<std::size_t>(i), j, u[i], dt, c.config);
+        const double rho0 = c.config.density;
         s += body_pair_pressure_term(xij, p.normal[j], f,
-                                     corrected_interior ? m.hydrostatic : 2.0 * pi + m.hydrostatic - surface_pair,
-                                     m.deceleration);
+                                     corrected_interior ? rho0 * m.hydrostatic
+                                                        : 2.0 * pi + rho0 * m.hydrostatic - surface_pair,
+                                     rho0 * m.deceleration);
         continue;
       }
       const double pj = p.is_water(j)

@@ -28,8 +28,8 @@ void solid_reaction_forces(const Particles& p, std::span<const double> pressure,
       const double w = c.kernel.gradient_factor(r);
       // Pressure: the pair term of apply_pressure_gradient (body_pair_pressure_term, the deceleration along n_s).
       const double pi = pressure[i];
-      const MirrorPressure m =
-          solid_pressure_parts(p, static_cast<std::size_t>(i), static_cast<std::size_t>(s), u_star[i], dt, c.config);
+      const MirrorTerms m =
+          mirror_terms(p, static_cast<std::size_t>(i), static_cast<std::size_t>(s), u_star[i], dt, c.config);
       // The symmetric form: the fluid's term when the fluid uses it (kernel_gradient_correction off; free-surface
       // particles with their L_i), but of the pressures themselves where the fluid takes them relative to the
       // free-surface value (pressure_gradient): the body's wetted part carries the surface pressure ρ0|g|Δx/2
@@ -39,7 +39,7 @@ void solid_reaction_forces(const Particles& p, std::span<const double> pressure,
       // same pressures, Σ_i V² (p_i + p_s) ∇W_is, the SPH estimate of ∮ p n dA, and the exchange is equal and
       // opposite only to the accuracy of the two forms' agreement.
       const bool corrected = !corrected_interior && (surface[i] & 1);
-      Vec3 g = body_pair_pressure_term(xis, p.normal[s], w, 2.0 * pi + m.hydrostatic, m.deceleration) * V;
+      Vec3 g = body_pair_pressure_term(xis, p.normal[s], w, 2.0 * pi + rho0 * m.hydrostatic, rho0 * m.deceleration) * V;
       if (!corrected) g *= c.gradient_scale;
       if (corrected) {
         const Mat3& m = L[i];

@@ -114,27 +114,23 @@ void predict_velocity(const Particles& p, const StepContext& c, double dt, const
 // written per fluid particle like a mirror particle), plus the normal deceleration that stops fluid which
 // approaches the wall within the step. Per fluid particle, so that one particle's impact does not show up as
 // a pressure gradient along the wall to its neighbours.
-inline double solid_pressure_offset(const Particles& p, std::size_t i, std::size_t s, const Vec3& u_star_i,
-                                    double dt, const IsphConfig& config) {
-  const Vec3 xsi = p.position[s] - p.position[i];
-  const Vec3& n = p.normal[s];
-  const Vec3& g = config.gravity;
-  const double an = dot((u_star_i - p.velocity[s]) / dt - g, n);
-  return config.density * (dot(g, xsi) + an * dot(xsi, n));
-}
-
-// The two parts of ρ0 c_is: the hydrostatic ρ0 g·x_si and the normal deceleration ρ0 ((u*_i − u_s)/Δt − g)·n_s (x_si·n_s).
-struct MirrorPressure {
+// The two parts of c_is: the hydrostatic g·x_si and the normal deceleration ((u*_i − u_s)/Δt − g)·n_s (x_si·n_s).
+struct MirrorTerms {
   double hydrostatic = 0.0;
   double deceleration = 0.0;
 };
-inline MirrorPressure solid_pressure_parts(const Particles& p, std::size_t i, std::size_t s, const Vec3& u_star_i,
-                                           double dt, const IsphConfig& config) {
+inline MirrorTerms mirror_terms(const Particles& p, std::size_t i, std::size_t s, const Vec3& u_star_i, double dt,
+                                const IsphConfig& config) {
   const Vec3 xsi = p.position[s] - p.position[i];
   const Vec3& n = p.normal[s];
   const Vec3& g = config.gravity;
   const double an = dot((u_star_i - p.velocity[s]) / dt - g, n);
-  return {config.density * dot(g, xsi), config.density * an * dot(xsi, n)};
+  return {dot(g, xsi), an * dot(xsi, n)};
+}
+inline double solid_pressure_offset(const Particles& p, std::size_t i, std::size_t s, const Vec3& u_star_i,
+                                    double dt, const IsphConfig& config) {
+  const MirrorTerms m = mirror_terms(p, i, s, u_star_i, dt, config);
+  return config.density * (m.hydrostatic + m.deceleration);
 }
 
 // The pair term of a body particle s in the pressure gradient of fluid particle i, Σ-ready (times F(r_is); V and the
