@@ -7,7 +7,7 @@ void apply_pressure_gradient(const Particles& p, std::span<const double> pressur
                              const StepContext& c, std::vector<Vec3>& u) {
   const auto N = static_cast<std::int64_t>(p.size());
   const int d = c.config.dimension;
-  const Mat3 identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const Mat3 identity = Mat3::identity();
   const double scale = dt / c.config.density;
   // The symmetric form p_j + p_i is consistent at the free surface only with p = 0 there: it takes the pressures
   // relative to the surface particles' value.

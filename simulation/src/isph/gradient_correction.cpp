@@ -14,7 +14,7 @@ namespace inundate::sim::isph {
 // from the cofactors (exact to rounding), and only the rest pay for the eigen-decomposition (at 10⁶ particles it
 // was most of this pass's cost).
 Mat3 bounded_inverse(const Mat3& m, int d, double floor) {
-  Mat3 inv{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  Mat3 inv = Mat3::identity();
   Eigen::Matrix3d a = Eigen::Matrix3d::Identity();
   for (int r = 0; r < d; ++r)
     for (int c = 0; c < d; ++c) a(r, c) = 0.5 * (m[3 * r + c] + m[3 * c + r]);
@@ -50,7 +50,7 @@ void correction_matrices(const Particles& p, const StepContext& c, const std::ve
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (!(p.kind[i] == Kind::Fluid && (select.empty() || (select[i] & 1)))) {
-      L[i] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+      L[i] = Mat3::identity();
       continue;
     }
     const Vec3 xi = p.position[i];

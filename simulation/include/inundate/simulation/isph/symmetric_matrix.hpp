@@ -13,6 +13,7 @@ class SymmetricMatrix3 {
   SymmetricMatrix3(double m00, double m01, double m02, double /*m10*/, double m11, double m12, double /*m20*/,
                    double /*m21*/, double m22)
       : s_{m00, m01, m02, m11, m12, m22} {}
+  static SymmetricMatrix3 identity() { return {1, 0, 0, 0, 1, 0, 0, 0, 1}; }
   double operator[](int k) const { return s_[kSlot[k]]; }
   double& operator[](int k) { return s_[kSlot[k]]; }
 
