@@ -136,7 +136,7 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
     out.gauges = std::move(city.info.gauges);
     out.input_files = std::move(city.info.input_files);
     out.estimated_particles = city.info.estimated_particles;
-    out.debris_bodies = city.bodies.size();
+    out.debris_bodies = city.info.debris_bodies;
   }
 
   Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0};
@@ -179,7 +179,7 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
   }
   sim::Particles& p = out.particles;
   p.dimension = dim;
-  std::vector<std::size_t> body_count(city.bodies.size(), 0);
+  std::vector<std::size_t> body_count(out.debris_bodies, 0);  // by body id (sub-resolution bodies stay at 0)
   for (long k = i0[2]; k <= i1[2]; ++k)
     for (long j = i0[1]; j <= i1[1]; ++j)
       for (long i = i0[0]; i <= i1[0]; ++i) {
@@ -284,9 +284,10 @@ SeedResult seed_particles(const sc::Scenario& s, const SeedOptions& options) {
                                "the water below the level " + format_metres(sea.level) + " is nowhere deeper than about "
                                "dx = " + format_metres(dx) + " (fluid particles keep dx/2 from the ground); lower the "
                                "ground, raise the level, widen the region, or refine dx");
-  for (std::size_t b = 0; b < city.bodies.size(); ++b)
-    if (body_count[b] == 0)
-      throw std::runtime_error(city.bodies[b]->name + " holds no particle at spacing " + std::to_string(dx) + " m");
+  for (const auto& b : city.bodies)
+    if (body_count[static_cast<std::size_t>(b->body)] == 0)
+      throw std::runtime_error(b->name + " holds no particle at spacing " + std::to_string(dx) +
+                               " m (coupling: resolved; `auto` or `drag` moves a body this small by the local flow)");
 
   // Wall particles per building: those above its ground, inside its footprint or within Δx/2 of it.
   if (!out.buildings.empty() && dim == 3) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "fields.hpp"
@@ -443,6 +444,10 @@ Choices<DebrisShape> debris_shapes() {
   return {{"box", DebrisShape::Box}, {"mesh", DebrisShape::Mesh}, {"cylinder", DebrisShape::Cylinder}};
 }
 
+Choices<DebrisCoupling> debris_couplings() {
+  return {{"auto", DebrisCoupling::Auto}, {"resolved", DebrisCoupling::Resolved}, {"drag", DebrisCoupling::Drag}};
+}
+
 Field<DebrisNode> angular_velocity_field() {
   Field<DebrisNode> field;
   field.shape = {"angular_velocity", Shape::ScalarOrVector, false,
@@ -524,6 +529,8 @@ const Section<DebrisNode>& debris_section() {
           vector_field("velocity", &D::velocity, zeros),
           angular_velocity_field(),
           string_field("material", &D::material),
+          choice_field("coupling", &D::coupling, debris_couplings()),
+          number_field("drag_coefficient", &D::drag_coefficient, Range::positive()),
       },
       check_debris);
   return section;
@@ -680,6 +687,24 @@ std::vector<std::string> node_type_names() {
   std::vector<std::string> names;
   for (const NodeTypeEntry& entry : node_types()) names.push_back(entry.name);
   return names;
+}
+
+double debris_smallest_extent(const DebrisNode& d, int dimension) {
+  switch (d.shape) {
+    case DebrisShape::Box: {
+      double e = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < dimension; ++a) e = std::min(e, d.max[a] - d.min[a]);
+      return e;
+    }
+    case DebrisShape::Cylinder: return dimension == 3 ? std::min(2.0 * d.radius, d.height) : 2.0 * d.radius;
+    case DebrisShape::Mesh: break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+bool debris_resolved(const DebrisNode& d, double smallest_extent, double dx) {
+  if (d.coupling != DebrisCoupling::Auto) return d.coupling == DebrisCoupling::Resolved;
+  return smallest_extent >= kResolvedDebrisSpacings * dx * (1.0 - 1e-9);
 }
 
 }  // namespace inundate::scenarios

@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     for (int k = 0; k < steps; ++k) {
       const double dt = sim::coupled_time_step(solver, p);
       const auto t0 = Clock::now();
-      sim::coupled_step(solver, p, *debris.system, debris.frames, debris.statics, debris.added_mass, dt, k, times);
+      sim::coupled_step(solver, p, *debris.system, debris.frames, debris.statics, debris.added_mass, debris.drag, dt, k, times);
       total += std::chrono::duration<double>(Clock::now() - t0).count();
     }
     // times.bodies: the body part of coupled_step; the rest is the fluid step (its constraint that keeps fluid

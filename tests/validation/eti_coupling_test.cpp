@@ -92,7 +92,7 @@ double deepest_penetration(const sim::BodySystem& bodies, const std::vector<cons
 sim::CoupledStepReport step_or_explain(sim::IsphSolver& solver, sim::Particles& p, tools::DebrisSetup& debris, double dt,
                                        std::int64_t step, sim::PhaseTimes& times, double t) {
   try {
-    return sim::coupled_step(solver, p, *debris.system, debris.frames, debris.statics, debris.added_mass, dt, step, times);
+    return sim::coupled_step(solver, p, *debris.system, debris.frames, debris.statics, debris.added_mass, debris.drag, dt, step, times);
   } catch (const sim::SimulationFailure& f) {
     std::printf("failure at t = %.4f s, step %lld: %s\n", t, static_cast<long long>(step), f.what());
     for (std::size_t k = 0; k < f.offending().size() && k < 3; ++k) {

@@ -1,5 +1,6 @@
 #include "inundate/tools/debris_setup.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -37,6 +38,14 @@ sim::Vec3 rotate_by(const std::array<double, 9>& R, const sim::Vec3& v) {
 }
 sim::Vec3 to_vec3(const scenarios::Vec& v) { return {v[0], v[1], v[2]}; }
 
+double mesh_smallest_extent(const std::vector<sim::Vec3>& vertices) {
+  if (vertices.empty()) return 0.0;
+  sim::Vec3 lo = vertices.front(), hi = lo;
+  for (const sim::Vec3& v : vertices)
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
+  return std::min({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+}
+
 }  // namespace
 
 DebrisSetup make_debris_setup(const scenarios::Scenario& s, const sim::Particles& particles) {
@@ -58,9 +67,15 @@ DebrisSetup make_debris_setup(const scenarios::Scenario& s, const sim::Particles
   for (std::size_t b = 0; b < shapes.size(); ++b) {
     const geometry::DebrisShapeData& shape = shapes[b];
     const scenarios::DebrisNode& d = shape.node->debris;
-    if (count[b] == 0)
+    const bool resolved = d.shape == scenarios::DebrisShape::Mesh
+                              ? scenarios::debris_resolved(d, mesh_smallest_extent(shape.vertices), s.dx)
+                              : scenarios::debris_resolved(d, scenarios::debris_smallest_extent(d, dim), s.dx);
+    if (resolved && count[b] == 0)
       throw std::runtime_error(shape.label + ": no body particles were seeded (smaller than dx = " +
                                std::to_string(s.dx) + " m?)");
+    if (!resolved && count[b] != 0)
+      throw std::runtime_error(shape.label + ": the case has " + std::to_string(count[b]) +
+                               " particles of this drag-coupled body; rebuild the case");
     sim::RigidBody body;
     sim::Vec3 centre_node;  // centre of mass in the node frame
     std::vector<sim::Vec3> verts;
@@ -106,6 +121,26 @@ DebrisSetup make_debris_setup(const scenarios::Scenario& s, const sim::Particles
     body.angular_velocity = rotate_by(shape.rotation, to_vec3(d.angular_velocity));
     if (dim == 2) body.velocity.z = 0.0, body.angular_velocity = {0, 0, body.angular_velocity.z};
     body.material = out.system->materials().id(d.material);
+    if (!resolved) {
+      // Drag and buoyancy of the local flow on its box (a cylinder: its bounding box), no added mass.
+      sim::DragBody drag;
+      drag.body = static_cast<int>(b);
+      if (d.shape == scenarios::DebrisShape::Box) {
+        drag.half_extents = (to_vec3(d.max) - to_vec3(d.min)) * 0.5;
+      } else if (d.shape == scenarios::DebrisShape::Cylinder) {
+        drag.half_extents = {d.radius, d.radius, dim == 3 ? 0.5 * d.height : 0.0};
+      } else {
+        sim::Vec3 lo = shape.vertices.front(), hi = lo;
+        for (const sim::Vec3& v : shape.vertices)
+          for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
+        drag.half_extents = (hi - lo) * 0.5;
+      }
+      drag.volume = body.mass * out.added_mass.ratio.back() / s.fluid.density;  // m / ρ_body
+      drag.drag_coefficient = d.drag_coefficient;
+      out.added_mass.ratio.back() = 0.0;
+      body.resolved = false;
+      out.drag.push_back(drag);
+    }
     out.system->add(std::move(body));
     out.names.push_back(shape.node->name.empty() ? "body" + std::to_string(b) : shape.node->name);
     out.mesh_vertices.push_back(std::move(verts));

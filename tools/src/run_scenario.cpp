@@ -289,7 +289,7 @@ void Run::seed_and_build_solver() {
   debris_ = make_debris_setup(scenario_, particles_);
   if (!debris_.empty()) {
     sim::update_body_particles(debris_.system->bodies(), debris_.frames, particles_);
-    if (scenario_.solver.collision_distance == 0.0)
+    if (scenario_.solver.collision_distance == 0.0 && debris_.drag.size() < debris_.system->bodies().size())
       progress_.warn("the scenario has debris bodies and solver.collision_distance is 0: flows with debris were "
                      "validated with 0.8 (README, Debris bodies); without it a dam break carrying boxes diverged");
     // Contact points lie midway between the surfaces, within a spacing of the buildings' outer faces.
@@ -299,7 +299,7 @@ void Run::seed_and_build_solver() {
 
 sim::StepReport Run::take_step(double dt) {
   if (debris_.empty()) return solver_->step(particles_, dt, state_.step, state_.stats.times);
-  body_step_ = sim::coupled_step(*solver_, particles_, *debris_.system, debris_.frames, debris_.statics, debris_.added_mass, dt,
+  body_step_ = sim::coupled_step(*solver_, particles_, *debris_.system, debris_.frames, debris_.statics, debris_.added_mass, debris_.drag, dt,
                                  state_.step,
                                  state_.stats.times);
   return body_step_.fluid;

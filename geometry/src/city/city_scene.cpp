@@ -119,6 +119,15 @@ void transform_mesh(TriangleMesh& mesh, const Affine& frame) {
   }
 }
 
+// The smallest side of the mesh's axis-aligned bounding box (node frame), for the debris coupling's choice.
+double mesh_smallest_extent(const TriangleMesh& mesh) {
+  if (mesh.vertices.empty()) return 0.0;
+  std::array<double, 3> lo = mesh.vertices.front(), hi = lo;
+  for (const auto& v : mesh.vertices)
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
+  return std::min({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+}
+
 bool clipped_out(const std::vector<const sc::Region*>& clips, double x, double y) {
   for (const sc::Region* clip : clips)
     if (!region_contains(*clip, x, y)) return true;
@@ -400,12 +409,15 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
   }
 
   // Debris bodies, bores and seas, gauges.
-  std::size_t bores_seen = 0;
+  std::size_t bores_seen = 0, debris_nodes = 0;
   for (const PlacedNode& placed : nodes) {
     const sc::SceneNode& node = *placed.node;
     if (node.type == sc::NodeType::Debris) {
       const sc::DebrisNode& d = node.debris;
-      const std::int32_t id = static_cast<std::int32_t>(scene.bodies.size());
+      // Body ids count every debris node; a sub-resolution (drag-coupled) body has no particles and leaves
+      // the lattice as it is.
+      const std::int32_t id = static_cast<std::int32_t>(debris_nodes++);
+      if (d.shape != sc::DebrisShape::Mesh && !sc::debris_resolved(d, sc::debris_smallest_extent(d, dim), dx)) continue;
       if (d.shape == sc::DebrisShape::Box) {
         auto box = std::make_unique<SolidBox>();
         box->lo = to_vec(d.min);
@@ -430,6 +442,7 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
         const std::string file = sc::resolve_path(scenario, d.file);
         scene.info.input_files.push_back(file);
         TriangleMesh mesh = read_mesh(file, 1.0, true, warn);
+        if (!sc::debris_resolved(d, mesh_smallest_extent(mesh), dx)) continue;
         transform_mesh(mesh, placed.frame);
         LevelSet set({&mesh}, dx, 2, 3);
         Vec3 lo, hi;
@@ -505,7 +518,7 @@ CityScene build_city_scene(const sc::Scenario& scenario, const std::vector<Place
     }
   }
 
-  scene.info.debris_bodies = scene.bodies.size();
+  scene.info.debris_bodies = debris_nodes;
   return scene;
 }
 

@@ -49,6 +49,7 @@ SolidGap solid_gap(const Vec3& y, const std::vector<RigidBody>& bodies, std::spa
                    double clearance, bool with_normal) {
   SolidGap g;
   for (const RigidBody& b : bodies) {
+    if (!b.resolved) continue;
     const double reach = b.bounding_radius + clearance;
     if (norm2(y - b.position) > reach * reach) continue;
     const Vec3 local = b.to_body(y);
@@ -81,6 +82,7 @@ std::int64_t keep_fluid_out_of_solids(const Particles& p, const std::vector<Rigi
     const Vec3 wanted = x[i], velocity = u[i];
     // Out along each solid's normal in turn (it keeps its motion along the surface).
     for (const RigidBody& b : bodies) {
+      if (!b.resolved) continue;
       if (norm2(x[i] - b.position) > (b.bounding_radius + clearance) * (b.bounding_radius + clearance)) continue;
       const Vec3 local = b.to_body(x[i]);
       const double d = b.shape->signed_distance(local);
@@ -129,8 +131,8 @@ double coupled_time_step(const IsphSolver& solver, const Particles& p) {
 }
 
 CoupledStepReport coupled_step(IsphSolver& solver, Particles& p, BodySystem& bodies, const BodyParticleFrames& frames,
-                               std::span<const StaticDistance* const> statics, AddedMassState& am, double dt,
-                               std::int64_t step_index, PhaseTimes& times) {
+                               std::span<const StaticDistance* const> statics, AddedMassState& am,
+                               std::span<const DragBody> drag, double dt, std::int64_t step_index, PhaseTimes& times) {
   CoupledStepReport r;
   // Fluid stays at least a quarter spacing from every solid surface (its particles sit half a spacing off it).
   const double clearance = 0.25 * solver.config().dx;
@@ -165,6 +167,17 @@ CoupledStepReport coupled_step(IsphSolver& solver, Particles& p, BodySystem& bod
     }
     bodies.add_force(static_cast<int>(b), F);
     bodies.add_torque(static_cast<int>(b), T);
+  }
+  // Sub-resolution bodies: drag and buoyancy of the flow at tⁿ⁺¹ around them (they have no particles).
+  if (!drag.empty()) {
+    const std::vector<LocalFlow> flows = sample_local_flows(p, bodies.bodies(), drag, solver.config().dx);
+    for (std::size_t k = 0; k < drag.size(); ++k) {
+      const int b = drag[k].body;
+      const Vec3 F = drag_and_buoyancy(bodies.bodies()[static_cast<std::size_t>(b)], drag[k], flows[k],
+                                       solver.config().density, g, dt);
+      bodies.add_force(b, F);
+      r.loads.force[static_cast<std::size_t>(b)] += F;
+    }
   }
   r.bodies = bodies.step(dt, statics);
   r.contact_impulse = contact_impulse_per_body(bodies);

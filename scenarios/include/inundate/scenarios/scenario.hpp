@@ -134,6 +134,12 @@ struct DomainNode {
 
 // A rigid debris body: its particles are tagged with a body id (bodies numbered in scene order from 0).
 enum class DebrisShape { Box, Mesh, Cylinder };
+// How a debris body meets the fluid. Resolved: a cluster of body particles, a moving wall in the PPE (two-way).
+// Drag: a sub-resolution body without particles, moved by the drag and buoyancy of the local flow (one-way;
+// simulation/bodies/drag_coupling.hpp); its contacts are the same ETI contacts. Auto: resolved when the body's
+// smallest extent spans at least kResolvedDebrisSpacings particle spacings, drag otherwise.
+enum class DebrisCoupling { Auto, Resolved, Drag };
+inline constexpr double kResolvedDebrisSpacings = 4.0;
 struct DebrisNode {
   DebrisShape shape = DebrisShape::Box;
   Vec min{0, 0, 0}, max{0, 0, 0};  // box
@@ -146,7 +152,16 @@ struct DebrisNode {
   Vec velocity{0, 0, 0};
   Vec angular_velocity{0, 0, 0};   // rad/s
   std::string material = "default";
+  DebrisCoupling coupling = DebrisCoupling::Auto;
+  double drag_coefficient = 1.1;   // drag coupling: C_d on the submerged projected area
 };
+
+// The smallest extent of a box or cylinder debris node (m; 2D: of its x–y section); NaN for a mesh (the caller
+// measures the mesh).
+double debris_smallest_extent(const DebrisNode& debris, int dimension);
+// Whether the node is coupled as resolved particles at spacing dx (see DebrisCoupling), with `smallest_extent`
+// from debris_smallest_extent or the mesh.
+bool debris_resolved(const DebrisNode& debris, double smallest_extent, double dx);
 
 // A gauge placed in the scene: `coordinates` says how `gauge.position` is given. `lonlat` is
 // [longitude, latitude] (degrees, WGS 84) plus local z; `crs` is in the scenario CRS; `local` as other nodes.

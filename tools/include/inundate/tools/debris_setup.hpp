@@ -20,7 +20,8 @@ namespace inundate::tools {
 struct DebrisSetup {
   std::unique_ptr<sim::BodySystem> system;
   sim::BodyParticleFrames frames;
-  sim::AddedMassState added_mass;  // μ/m = ρ_fluid/ρ_body per body (fluid_coupling.hpp)
+  sim::AddedMassState added_mass;  // μ/m = ρ_fluid/ρ_body per body (fluid_coupling.hpp; 0 for drag bodies)
+  std::vector<sim::DragBody> drag;  // the sub-resolution bodies (coupling: drag, or auto and small), no particles
   std::vector<std::string> names;  // per body: the node's name, or "body<i>"
   // Body-frame outline of each body for the PLY meshes (box or mesh triangles, centred at the centre of mass).
   std::vector<std::vector<sim::Vec3>> mesh_vertices;
@@ -30,8 +31,10 @@ struct DebrisSetup {
   bool empty() const { return !system || system->bodies().empty(); }
 };
 
-// Throws std::runtime_error naming the node when a body has no particles or its particle count
-// disagrees with the seeded body ids. With no debris nodes, an empty setup.
+// Throws std::runtime_error naming the node when a resolved body has no particles, a drag-coupled one has
+// some, or the particle count disagrees with the seeded body ids. With no debris nodes, an empty setup.
+// Drag-coupled bodies (scenarios::debris_resolved false) meet the flow through their box (a cylinder's or a
+// mesh's bounding box in the node frame) for the drag area and submergence; their volume is m / ρ_body.
 DebrisSetup make_debris_setup(const scenarios::Scenario& scenario, const sim::Particles& particles);
 
 // The bodies' poses, velocities and contact memory for checkpoint.h5, and back (throws naming `file` when the

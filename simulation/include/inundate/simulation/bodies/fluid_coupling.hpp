@@ -25,6 +25,7 @@
 
 #include "inundate/simulation/bodies/body_particles.hpp"
 #include "inundate/simulation/bodies/body_system.hpp"
+#include "inundate/simulation/bodies/drag_coupling.hpp"
 #include "inundate/simulation/isph/isph_solver.hpp"
 
 namespace inundate::sim {
@@ -69,10 +70,11 @@ std::int64_t keep_fluid_out_of_solids(const Particles& p, const std::vector<Rigi
 // (Δt ≤ cfl h / max|v + ω × r| over the body particles).
 double coupled_time_step(const IsphSolver& solver, const Particles& p);
 
-// One coupled step of Δt: fluid step → loads → bodies.step(Δt, statics) → body particles moved. On a
+// One coupled step of Δt: fluid step → loads (the sub-resolution bodies in `drag`: drag and buoyancy of the
+// flow after the fluid step, drag_coupling.hpp) → bodies.step(Δt, statics) → body particles moved. On a
 // SimulationFailure of the fluid step nothing has changed (bodies untouched).
 CoupledStepReport coupled_step(IsphSolver& solver, Particles& p, BodySystem& bodies, const BodyParticleFrames& frames,
-                               std::span<const StaticDistance* const> statics, AddedMassState& added_mass, double dt,
-                               std::int64_t step_index, PhaseTimes& times);
+                               std::span<const StaticDistance* const> statics, AddedMassState& added_mass,
+                               std::span<const DragBody> drag, double dt, std::int64_t step_index, PhaseTimes& times);
 
 }  // namespace inundate::sim

@@ -38,6 +38,10 @@ struct RigidBody {
   Vec3 local_half_extents;         // body-frame box |x_i| ≤ h_i around the shape (broad-phase culling);
                                    // make_body takes it from the samples: enlarge it for shapes reaching beyond them
 
+  // false: a sub-resolution body with no particles, moved by the drag and buoyancy of the local flow
+  // (drag_coupling.hpp); the fluid passes through it.
+  bool resolved = true;
+
   bool fixed() const { return inverse_mass == 0.0; }
   Mat3 rotation() const { return rotation_matrix(orientation); }
   Vec3 to_world(const Vec3& local) const { return position + rotate(orientation, local); }
