@@ -48,6 +48,14 @@ scene:
     level: 6.0
     region: {min: [300, -200], max: [430, 200]}
     velocity: [-4.0, 0, 0]
+  # Four cars (4.5 × 1.8 × 1.5 m, 1200 kg) parked beside the buildings by the shore, each 0.3 m above the
+  # ground under it (they settle in the first second). At dx = 2 m a car is smaller than a particle spacing, so
+  # it is a sub-resolution body (coupling: auto → drag): moved by the drag and buoyancy of the flow around it,
+  # colliding with the ground, the buildings and each other (ETI); tracks in debris_tracks.geojson.
+  - {type: debris, name: car_1, min: [160.0, -150.0, 0.58], max: [161.8, -145.5, 2.08], mass: 1200}
+  - {type: debris, name: car_2, min: [160.0, -163.0, 0.58], max: [161.8, -158.5, 2.08], mass: 1200}
+  - {type: debris, name: car_3, min: [160.0, -176.0, 0.58], max: [161.8, -171.5, 2.08], mass: 1200}
+  - {type: debris, name: car_4, min: [137.0, -163.0, 1.04], max: [138.8, -158.5, 2.54], mass: 1200}
   - type: gauge
     name: museum_front
     kind: water_level

@@ -83,13 +83,15 @@ scene:
   - {type: domain, name: basin, min: [0, 0, 0], max: [12, 8, 4]}
   - {type: mesh, name: pier, file: cube.off, scale: 4, transform: {translation: [6, 2, -1]}}
   - {type: sea, name: sea, level: 1.5}
-  - {type: debris, name: crate, min: [0, 0, 0], max: [1, 1, 0.5], density: 500, transform: {translation: [1, 1, 1.25]}}
-  - {type: debris, name: drum, min: [0, 0, 0], max: [0.5, 0.5, 0.5], mass: 60, transform: {translation: [3, 5, 1.25]}}
+  - {type: debris, name: crate, min: [0, 0, 0], max: [1, 1, 0.5], density: 500, coupling: resolved, transform: {translation: [1, 1, 1.25]}}
+  - {type: debris, name: drum, min: [0, 0, 0], max: [0.5, 0.5, 0.5], mass: 60, coupling: resolved, transform: {translation: [3, 5, 1.25]}}
+  - {type: debris, name: can, min: [0, 0, 0], max: [0.5, 0.5, 0.5], mass: 10, transform: {translation: [1, 5, 2.5]}}
   - {type: gauge, name: at_pier, kind: water_level, position: [5.5, 4, 0]}
 )");
   const sim::Particles& p = b.prepared.seed.particles;
   const double dx = 0.25;
-  // Debris: every lattice point inside a body is a body particle with that body's id, in node order.
+  // Debris: every lattice point inside a resolved body is a body particle with that body's id, in node order;
+  // the can (2 dx across, coupling auto) is a sub-resolution body: an id, no particles.
   std::size_t body0 = 0, body1 = 0, other = 0;
   for (std::size_t q = 0; q < p.size(); ++q) {
     if (p.kind[q] != sim::Kind::Body) {
@@ -103,7 +105,7 @@ scene:
   EXPECT_EQ(body0, 32u);  // 1 × 1 × 0.5 m at Δx = 0.25
   EXPECT_EQ(body1, 8u);
   EXPECT_EQ(other, 0u);
-  EXPECT_EQ(b.prepared.seed.debris_bodies, 2u);
+  EXPECT_EQ(b.prepared.seed.debris_bodies, 3u);
   // The pier: its wall layer where the cube [6, 10] × [2, 6] × [−1, 3] is inside the domain; no fluid in it.
   std::size_t pier_walls = 0, fluid_in_pier = 0, fluid_in_bodies = 0;
   for (std::size_t q = 0; q < p.size(); ++q) {

@@ -22,7 +22,7 @@ rc=$?
 for f in case.h5 preview.png run.h5 run.xdmf gauges.csv steps.csv summary.json checkpoint.h5 \
          depth_max.tif depth_max.png arrival_time.tif arrival_time.png speed_max.tif speed_max.png \
          momentum_flux_max.tif momentum_flux_max.png duration.tif duration.png exposure.csv exposure.geojson \
-         context.ply context.obj context.georef.json; do
+         context.ply context.obj context.georef.json bodies.csv debris_tracks.geojson; do
   [ -s "$out/$f" ] || fail "missing or empty: $f"
 done
 ls "$out"/surface/*.ply >/dev/null 2>&1 || fail "no free-surface mesh in surface/"
@@ -32,5 +32,10 @@ fi
 rows=$(($(wc -l <"$out/exposure.csv") - 1))
 [ "$rows" -eq 13 ] || fail "exposure.csv: $rows building rows, expected 13"
 grep -q '"status": *"completed"' "$out/summary.json" || fail "summary.json: not completed"
-echo "[yokosuka end to end, 1.5 s] exit $rc, $(grep -c . "$out/steps.csv") step rows, $rows exposure rows; $failures failure(s)"
+# The four parked cars: sub-resolution bodies, one track each, in the scenario CRS.
+tracks=$(grep -c '"LineString"' "$out/debris_tracks.geojson")
+[ "$tracks" -eq 4 ] || fail "debris_tracks.geojson: $tracks tracks, expected 4"
+grep -q 'EPSG::6677' "$out/debris_tracks.geojson" || fail "debris_tracks.geojson: no EPSG:6677 crs member"
+grep -q 'debris bodies 4' "$tmp/log" || fail "the build log does not count the 4 cars"
+echo "[yokosuka end to end, 1.5 s] exit $rc, $(grep -c . "$out/steps.csv") step rows, $rows exposure rows, $tracks debris tracks; $failures failure(s)"
 [ "$failures" -eq 0 ]

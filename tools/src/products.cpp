@@ -212,6 +212,20 @@ void write_png(const fs::path& path, const ProductInputs& in, const Product& pro
           image.line((p[0] - g.x0) / g.cell * s, (top - p[1]) / g.cell * s, (q[0] - g.x0) / g.cell * s,
                      (top - q[1]) / g.cell * s, black);
         }
+  // Debris tracks: red lines, a square where each starts.
+  const Rgb track_colour{220, 30, 30};
+  for (const DebrisTrack& t : in.tracks) {
+    auto px = [&](const std::array<double, 4>& p) { return std::array<double, 2>{(p[1] - g.x0) / g.cell * s, (top - p[2]) / g.cell * s}; };
+    for (std::size_t k = 1; k < t.points.size(); ++k) {
+      const auto a = px(t.points[k - 1]), b = px(t.points[k]);
+      image.line(a[0], a[1], b[0], b[1], track_colour);
+    }
+    if (!t.points.empty()) {
+      const auto a = px(t.points.front());
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) image.set(static_cast<int>(a[0]) + dx, static_cast<int>(a[1]) + dy, track_colour);
+    }
+  }
   // The colour bar and its min and max.
   const int bar_x0 = 8, bar_x1 = w - 8, bar_y = map_h + 4;
   for (int x = bar_x0; x < bar_x1; ++x) {
@@ -346,6 +360,19 @@ nlohmann::json footprint_geometry(const geometry::BuildingRecord& b, double ox, 
   return {{"type", "MultiPolygon"}, {"coordinates", polygons}};
 }
 
+// The (old-style, still read by QGIS and GDAL) `crs` member naming the EPSG code of the case's CRS.
+void add_geojson_crs(nlohmann::json& collection, const std::string& wkt) {
+  if (wkt.empty()) return;
+  OGRSpatialReference srs;
+  if (srs.importFromWkt(wkt.c_str()) != OGRERR_NONE) return;
+  srs.AutoIdentifyEPSG();
+  const char* authority = srs.GetAuthorityName(nullptr);
+  const char* code = srs.GetAuthorityCode(nullptr);
+  if (authority != nullptr && code != nullptr)
+    collection["crs"] = {{"type", "name"},
+                         {"properties", {{"name", std::string("urn:ogc:def:crs:") + authority + "::" + code}}}};
+}
+
 void write_exposure(const fs::path& csv, const fs::path& geojson, const ProductInputs& in) {
   using nlohmann::json;
   std::set<std::string> keys;
@@ -381,18 +408,32 @@ void write_exposure(const fs::path& csv, const fs::path& geojson, const ProductI
     features.push_back({{"type", "Feature"}, {"properties", properties}, {"geometry", footprint_geometry(b, ox, oy)}});
   }
   json collection = {{"type", "FeatureCollection"}, {"name", "exposure"}, {"features", features}};
-  if (crs) {
-    OGRSpatialReference srs;
-    if (srs.importFromWkt(in.crs_wkt.c_str()) == OGRERR_NONE) {
-      srs.AutoIdentifyEPSG();
-      const char* authority = srs.GetAuthorityName(nullptr);
-      const char* code = srs.GetAuthorityCode(nullptr);
-      if (authority != nullptr && code != nullptr)
-        collection["crs"] = {{"type", "name"},
-                             {"properties", {{"name", std::string("urn:ogc:def:crs:") + authority + "::" + code}}}};
-    }
-  }
+  add_geojson_crs(collection, in.crs_wkt);
   write_file_atomically(csv, text);
+  write_file_atomically(geojson, collection.dump(1) + "\n");
+}
+
+// debris_tracks.geojson: one LineString Z per body (CRS coordinates, z local), its figures as properties.
+void write_debris_tracks(const fs::path& geojson, const ProductInputs& in) {
+  using nlohmann::json;
+  const bool crs = !in.crs_wkt.empty();
+  const double ox = crs ? in.origin[0] : 0.0, oy = crs ? in.origin[1] : 0.0;
+  json features = json::array();
+  for (const DebrisTrack& t : in.tracks) {
+    json line = json::array();
+    for (const auto& p : t.points) line.push_back({p[1] + ox, p[2] + oy, p[3]});
+    if (line.size() == 1) line.push_back(line.front());  // a LineString needs two positions
+    const json properties = {{"body", t.body},
+                             {"t_start", t.points.front()[0]},
+                             {"t_end", t.points.back()[0]},
+                             {"distance", t.distance},
+                             {"displacement", t.displacement},
+                             {"speed_max", t.speed_max}};
+    features.push_back(
+        {{"type", "Feature"}, {"properties", properties}, {"geometry", {{"type", "LineString"}, {"coordinates", line}}}});
+  }
+  json collection = {{"type", "FeatureCollection"}, {"name", "debris_tracks"}, {"features", features}};
+  add_geojson_crs(collection, in.crs_wkt);
   write_file_atomically(geojson, collection.dump(1) + "\n");
 }
 
@@ -440,6 +481,10 @@ std::vector<fs::path> write_products(const fs::path& dir, const ProductInputs& i
     written.push_back(dir / "exposure.geojson");
     write_exposure(written[written.size() - 2], written.back(), in);
   }
+  if (!in.tracks.empty()) {
+    written.push_back(dir / "debris_tracks.geojson");
+    write_debris_tracks(written.back(), in);
+  }
   return written;
 }
 
@@ -482,6 +527,7 @@ ProductInputs read_product_inputs(const fs::path& run_dir) {
   in.origin = data.origin;
   in.buildings = buildings_from_json(data.buildings_json);
   read_impact_totals(run_dir / "impacts.csv", in.buildings.size(), in);
+  in.tracks = read_debris_tracks(run_dir / "bodies.csv");
   return in;
 }
 

@@ -665,10 +665,14 @@ void Run::update_maps() {
 // Products are outputs like the others, but a failure to write them does not undo the run: a warning.
 void Run::write_run_products() {
   try {
-    ProductInputs inputs{maps_.state(), seed_.crs_wkt, seed_.origin, seed_.buildings, {}, {}};
+    ProductInputs inputs{maps_.state(), seed_.crs_wkt, seed_.origin, seed_.buildings, {}, {}, {}};
     if (buildings_hit_) {
       impacts_log_.flush();
       read_impact_totals(paths_.impacts, seed_.buildings.size(), inputs);
+    }
+    if (!debris_.empty()) {
+      flush_body_logs();
+      inputs.tracks = read_debris_tracks(paths_.bodies);
     }
     const std::vector<fs::path> files = write_products(paths_.dir, inputs);
     std::string names;

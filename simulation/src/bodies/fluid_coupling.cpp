@@ -137,9 +137,13 @@ CoupledStepReport coupled_step(IsphSolver& solver, Particles& p, BodySystem& bod
   // Fluid stays at least a quarter spacing from every solid surface (its particles sit half a spacing off it).
   const double clearance = 0.25 * solver.config().dx;
   const std::vector<RigidBody>& body_list = bodies.bodies();
-  solver.set_position_constraint([&](const Particles& q, std::span<Vec3> x, std::vector<Vec3>& u) {
-    keep_fluid_out_of_solids(q, body_list, statics, clearance, x, u);
-  });
+  // Only resolved bodies displace fluid: with sub-resolution bodies alone the fluid steps exactly as without
+  // bodies (one-way coupling).
+  const bool displacing = std::any_of(body_list.begin(), body_list.end(), [](const RigidBody& b) { return b.resolved; });
+  if (displacing)
+    solver.set_position_constraint([&](const Particles& q, std::span<Vec3> x, std::vector<Vec3>& u) {
+      keep_fluid_out_of_solids(q, body_list, statics, clearance, x, u);
+    });
   r.fluid = solver.step(p, dt, step_index, times);
   solver.set_position_constraint({});
   const auto t0 = std::chrono::steady_clock::now();

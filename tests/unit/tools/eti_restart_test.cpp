@@ -1,5 +1,7 @@
 // A run with a debris body: bodies.csv, body meshes and run.h5 body state are written, and a run resumed
 // from its checkpoint ends bit for bit where the straight run ends (bodies included).
+#include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 #include "inundate/simulation/io/checkpoint.hpp"
@@ -17,7 +19,9 @@ using testing::TempDir;
 
 scenarios::Scenario with_body(const std::vector<std::string>& sets = {}) {
   std::string text = testing::kTinyDamBreak;
-  text += "      - {type: debris, name: crate, min: [0.3, 0], max: [0.38, 0.04], density: 600, velocity: [0.1, 0]}\n";
+  // A resolved crate (2 dx high: resolved on request) and a sub-resolution can moved by the flow's drag.
+  text += "      - {type: debris, name: crate, min: [0.3, 0], max: [0.38, 0.04], density: 600, velocity: [0.1, 0], coupling: resolved}\n";
+  text += "      - {type: debris, name: can, min: [0.1, 0.1], max: [0.12, 0.12], density: 300, coupling: drag}\n";
   std::vector<scenarios::Override> overrides;
   for (const auto& s : sets) overrides.push_back(scenarios::parse_override(s));
   return scenarios::parse_scenario(text, "tiny_body.yaml", overrides);
@@ -54,6 +58,11 @@ TEST(eti_run, BodyOutputsAndBitwiseResume) {
   // The body moved (it was pushed at 0.1 m/s and sits on the floor under gravity).
   const sim::Vec3 start{0.34, 0.02, 0};
   EXPECT_GT(std::abs(x.bodies->state[0] - start.x), 1e-4);
+  // The can, released inside the collapsing column, is carried by it (state: 13 numbers per body).
+  ASSERT_EQ(x.bodies->state.size(), 26u);
+  const double can_moved = std::hypot(x.bodies->state[13] - 0.11, x.bodies->state[14] - 0.11);
+  std::printf("[eti_run] the sub-resolution can moved %.4f m with the water (threshold > 0.005 m)\n", can_moved);
+  EXPECT_GT(can_moved, 0.005);
 }
 
 }  // namespace

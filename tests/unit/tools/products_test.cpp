@@ -2,11 +2,13 @@
 // building, the GeoTIFF's geotransform and CRS), the arrival time of a moving front, and
 // `inundate products` (read_product_inputs + write_products) making the same files again.
 #include <gdal_priv.h>
+#include <ogrsf_frmts.h>
 #include <gtest/gtest.h>
 #include <ogr_spatialref.h>
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <limits>
 
 #include "inundate/simulation/fields/max_fields.hpp"
@@ -259,6 +261,75 @@ TEST(Products, ProductsCommandRegeneratesIdenticalFiles) {
 
 namespace inundate::tools {
 namespace {
+
+// Debris tracks: bodies.csv (as inundate run writes it) read back per body with their figures, written as
+// debris_tracks.geojson that OGR opens with the CRS and the CRS coordinates of every point.
+TEST(Products, DebrisTracksFromBodiesCsvOpenInOgr) {
+  TempDir dir;
+  const std::string header = "time,body,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,fx,fy,fz,jx,jy,jz\n";
+  auto row = [](double t, int b, double x, double y, double vx) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%g,%d,%g,%g,0.75,1,0,0,0,%g,0,0,0,0,0,0,0,0,0,0,0\n", t, b, x, y, vx);
+    return std::string(line);
+  };
+  // Body 1 goes 3 m east then 4 m north; body 0 stays.
+  std::ofstream(dir / "bodies.csv") << header << row(0, 0, 5, 5, 0) << row(0, 1, 1, 1, 0) << row(1, 0, 5, 5, 0)
+                                    << row(1, 1, 4, 1, 3) << row(2, 0, 5, 5, 0) << row(2, 1, 4, 5, 4.5);
+  const std::vector<DebrisTrack> tracks = read_debris_tracks(dir / "bodies.csv");
+  ASSERT_EQ(tracks.size(), 2u);
+  EXPECT_EQ(tracks[1].body, 1);
+  ASSERT_EQ(tracks[1].points.size(), 3u);
+  EXPECT_DOUBLE_EQ(tracks[1].distance, 7.0);
+  EXPECT_DOUBLE_EQ(tracks[1].displacement, 5.0);
+  EXPECT_DOUBLE_EQ(tracks[1].speed_max, 4.5);
+  EXPECT_DOUBLE_EQ(tracks[0].distance, 0.0);
+  EXPECT_TRUE(read_debris_tracks(dir / "no_such.csv").empty());
+
+  StillSea sea;
+  const sim::fields::MapGrid grid = sim::fields::grid_over(-0.5, -0.5, 20.5, 10.5, 2 * kDx, 3);
+  MaxFields maps(grid, 3, kDx, 0.1, sea.ground, 0.0, {sea.building});
+  maps.update(sea.particles, 0.0);
+  ProductInputs in{maps.state(), wkt_of(6677), {50000.0, -30000.0}, {}, {}, {}, tracks};
+  const auto files = write_products(dir.path(), in);
+  EXPECT_EQ(files.back().filename(), "debris_tracks.geojson");
+  GDALAllRegister();
+  GDALDataset* ds = static_cast<GDALDataset*>(
+      GDALOpenEx((dir / "debris_tracks.geojson").c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
+  ASSERT_NE(ds, nullptr);
+  OGRLayer* layer = ds->GetLayer(0);
+  ASSERT_NE(layer, nullptr);
+  EXPECT_EQ(layer->GetFeatureCount(), 2);
+  const OGRSpatialReference* srs = layer->GetSpatialRef();
+  ASSERT_NE(srs, nullptr);
+  ASSERT_NE(srs->GetAuthorityCode(nullptr), nullptr);
+  EXPECT_STREQ(srs->GetAuthorityCode(nullptr), "6677");
+  int lines = 0;
+  for (auto& feature : *layer) {
+    const OGRGeometry* g = feature->GetGeometryRef();
+    ASSERT_NE(g, nullptr);
+    ASSERT_EQ(wkbFlatten(g->getGeometryType()), wkbLineString);
+    const auto* line = g->toLineString();
+    if (feature->GetFieldAsInteger("body") != 1) continue;
+    ++lines;
+    ASSERT_EQ(line->getNumPoints(), 3);
+    EXPECT_DOUBLE_EQ(line->getX(2), 50004.0);
+    EXPECT_DOUBLE_EQ(line->getY(2), -29995.0);
+    EXPECT_DOUBLE_EQ(feature->GetFieldAsDouble("distance"), 7.0);
+  }
+  EXPECT_EQ(lines, 1);
+  GDALClose(ds);
+  std::printf("[products] debris_tracks.geojson: 2 tracks, body 1 ends at (50004, -29995) in EPSG:6677, 7 m travelled\n");
+
+  // A bodies.csv without the velocity columns is an error that names the file.
+  std::ofstream(dir / "bad.csv") << "time,body,x,y,z\n0,0,1,1,1\n";
+  try {
+    read_debris_tracks(dir / "bad.csv");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'vx'"), std::string::npos) << e.what();
+  }
+}
 
 TEST(ProductsSettings, MapsDefaultsAndRangeErrors) {
   const scenarios::Scenario s = testing::tiny_scenario();

@@ -6,7 +6,9 @@
 //       ramp, a colour bar with its min and max drawn in a 5x7 pixel font and also stored as PNG text
 //       metadata legend_min / legend_max / units, building outlines in black); with buildings also
 //       exposure.csv and exposure.geojson (per building: depth_max_around, momentum_flux_max_around, and with
-//       debris the largest force of debris on the building and the impulse it received, from impacts.csv).
+//       debris the largest force of debris on the building and the impulse it received, from impacts.csv);
+//       with debris debris_tracks.geojson (a LineString Z per body: its centre of mass over the run, with
+//       distance, displacement and speed_max) and the tracks drawn on the quicklooks (red, a square at the start).
 //   2D: profiles.csv (x, ground, depth_max, speed_max, momentum_flux_max, arrival_time, duration).
 // `inundate products RUN_DIR` makes them again from RUN_DIR/case.h5 and RUN_DIR/checkpoint.h5.
 #include <array>
@@ -17,6 +19,7 @@
 #include "inundate/geometry/seed_particles.hpp"
 #include "inundate/scenarios/scenario.hpp"
 #include "inundate/simulation/fields/max_fields.hpp"
+#include "inundate/tools/debris_tracks.hpp"
 
 namespace inundate::tools {
 
@@ -30,6 +33,8 @@ struct ProductInputs {
   // Per building (empty: no debris in the run): the largest total force of the debris on it in one step (N) and
   // the sum of the impulses' magnitudes it received (N s), from impacts.csv.
   std::vector<double> debris_force_max, debris_impulse;
+  // The debris bodies' tracks (empty: no debris), from bodies.csv (debris_tracks.hpp).
+  std::vector<DebrisTrack> tracks;
 };
 
 // The two debris figures above from a run's impacts.csv (building_impacts.hpp); a missing file gives empty vectors.
