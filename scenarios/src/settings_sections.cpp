@@ -1,5 +1,7 @@
 #include "settings_sections.hpp"
 
+#include "contact_settings.hpp"
+
 #include <cmath>
 
 #include "scene_reader.hpp"
@@ -357,6 +359,7 @@ const Section<Scenario>& scenario_section() {
           section_field("solver", &Scenario::solver, solver_section()),
           section_field("outputs", &Scenario::outputs, outputs_section()),
           scene_field(),
+          contacts_field(),
       },
       check_scenario);
   return section;

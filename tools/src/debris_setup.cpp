@@ -54,6 +54,13 @@ DebrisSetup make_debris_setup(const scenarios::Scenario& s, const sim::Particles
   out.system = std::make_unique<sim::BodySystem>(dim, to_vec3(s.gravity));
   const std::vector<geometry::DebrisShapeData> shapes = geometry::debris_shapes(s);
   if (shapes.empty()) return out;
+  // Contact materials from the scenario: its default for unlisted pairs, then each named pair.
+  auto material_of = [](const scenarios::ContactMaterialSettings& m) {
+    return sim::ContactMaterial{m.restitution, m.static_friction, m.kinetic_friction};
+  };
+  out.system->materials().fallback = material_of(s.contacts.fallback);
+  for (const scenarios::ContactPairSpec& pair : s.contacts.pairs)
+    out.system->materials().set(pair.materials[0], pair.materials[1], material_of(pair.material));
 
   std::vector<std::size_t> count(shapes.size(), 0);
   for (std::size_t i = 0; i < particles.size(); ++i)
@@ -149,6 +156,7 @@ DebrisSetup make_debris_setup(const scenarios::Scenario& s, const sim::Particles
   out.frames = sim::attach_body_particles(particles, out.system->bodies());
 
   auto walls = std::make_unique<sim::GridDistance>(sim::distance_from_wall_particles(particles, s.dx, 0.5 * s.dx, 3.0 * s.dx));
+  walls->material = scenarios::kStaticMaterial;
   out.statics.push_back(walls.get());
   out.static_storage.push_back(std::move(walls));
   return out;

@@ -526,5 +526,48 @@ TEST(DebrisNodes, CylinderKeysAreCheckedWithTheirLine) {
             "test.yaml:9:85: scene.2.min: min applies only to shape: box; expected no min with shape: cylinder");
 }
 
+// Contact materials: a default and named pairs of the debris materials and `walls`; errors with their line.
+TEST(DebrisNodes, ContactMaterialsPerPair) {
+  const std::string cars = "  - {type: debris, name: car, min: [0, 0, 0], max: [4, 2, 1.5], mass: 1200, material: steel}\n"
+                           "  - {type: debris, name: log, min: [5, 0, 0], max: [9, 1, 1], density: 600, material: wood}\n";
+  const std::string contacts = "contacts:\n  restitution: 0.3\n  pairs:\n"
+                               "    - {name: car_ground, materials: [steel, walls], restitution: 0.1, static_friction: 0.7, kinetic_friction: 0.6}\n"
+                               "    - {name: logs, materials: [wood, wood], restitution: 0.6}\n";
+  const Scenario s = parse(city(cars) + contacts, {"contacts.pairs.logs.static_friction=0.9", "contacts.kinetic_friction=0.2"});
+  EXPECT_EQ(s.contacts.fallback.restitution, 0.3);
+  EXPECT_EQ(s.contacts.fallback.static_friction, 0.5);
+  EXPECT_EQ(s.contacts.fallback.kinetic_friction, 0.2);
+  ASSERT_EQ(s.contacts.pairs.size(), 2u);
+  EXPECT_EQ(s.contacts.pairs[0].materials, (std::vector<std::string>{"steel", "walls"}));
+  EXPECT_EQ(s.contacts.pairs[0].material.restitution, 0.1);
+  EXPECT_EQ(s.contacts.pairs[0].material.kinetic_friction, 0.6);
+  EXPECT_EQ(s.contacts.pairs[1].material.static_friction, 0.9);
+  EXPECT_EQ(s.contacts.pairs[1].material.kinetic_friction, 0.4);
+  const Scenario again = parse_scenario(to_yaml(s), s.source_file);
+  ASSERT_EQ(again.contacts.pairs.size(), 2u);
+  EXPECT_EQ(again.contacts.pairs[1].material.static_friction, 0.9);
+  EXPECT_EQ(again.contacts.fallback.restitution, 0.3);
+  EXPECT_EQ(parse(city(cars)).contacts.fallback.restitution, 0.5);
+
+  auto message = [&](const std::string& text) {
+    const auto e = parse_error(city(cars) + text);
+    return e ? std::string(e->what()) : std::string("no error");
+  };
+  EXPECT_EQ(message("contacts:\n  pairs:\n    - {name: p, materials: [steal, walls]}\n"),
+            "test.yaml:13:29: contacts.pairs.p.materials.0: unknown material 'steal' (no debris node has it); did you mean "
+            "'steel'?");
+  EXPECT_EQ(message("contacts:\n  pairs:\n    - {name: p, materials: [steel]}\n"),
+            "test.yaml:13:28: contacts.pairs.p.materials: expected a list of two material names (the same name twice for a "
+            "material against itself), got a list of 1");
+  EXPECT_EQ(message("contacts:\n  restitution: 1.5\n"),
+            "test.yaml:12:16: contacts.restitution: 1.5 is out of range; allowed: 0 <= restitution <= 1");
+  EXPECT_EQ(message("contacts:\n  static_friction: 0.3\n  kinetic_friction: 0.5\n"),
+            "test.yaml:13:21: contacts.kinetic_friction: kinetic_friction 0.5 exceeds static_friction 0.3; "
+            "expected 0 <= kinetic_friction <= static_friction");
+  EXPECT_EQ(message("contacts:\n  pairs:\n    - {name: a, materials: [steel, wood]}\n    - {name: b, materials: [wood, steel]}\n"),
+            "test.yaml:14:7: contacts.pairs.b: the materials wood and steel are already paired on line 13; expected each pair "
+            "once");
+}
+
 }  // namespace
 }  // namespace inundate::scenarios

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <gtest/gtest.h>
 
+#include "inundate/geometry/seed_particles.hpp"
+#include "inundate/tools/debris_setup.hpp"
 #include "inundate/simulation/io/checkpoint.hpp"
 #include "tools_test_support.hpp"
 
@@ -63,6 +65,35 @@ TEST(eti_run, BodyOutputsAndBitwiseResume) {
   const double can_moved = std::hypot(x.bodies->state[13] - 0.11, x.bodies->state[14] - 0.11);
   std::printf("[eti_run] the sub-resolution can moved %.4f m with the water (threshold > 0.005 m)\n", can_moved);
   EXPECT_GT(can_moved, 0.005);
+}
+
+// The scenario's contact materials reach the bodies' material table: the named pair (the crate's `default`
+// against the case's `walls`) and the default for every other pair; the walls' distance carries `walls`.
+TEST(eti_run, ContactMaterialsFromTheScenario) {
+  std::string text = testing::kTinyDamBreak;
+  text += "      - {type: debris, name: crate, min: [0.3, 0], max: [0.38, 0.04], density: 600, coupling: resolved}\n"
+          "      - {type: debris, name: can, min: [0.5, 0], max: [0.52, 0.02], density: 300, material: tin}\n"
+          "contacts:\n  restitution: 0.7\n  static_friction: 0.8\n  kinetic_friction: 0.3\n  pairs:\n"
+          "    - {name: crate_floor, materials: [default, walls], restitution: 0.2, static_friction: 0.9, kinetic_friction: 0.6}\n";
+  const scenarios::Scenario s = scenarios::parse_scenario(text, "materials.yaml");
+  const auto seed = geometry::seed_particles(s);
+  const DebrisSetup debris = make_debris_setup(s, seed.particles);
+  ASSERT_EQ(debris.statics.size(), 1u);
+  EXPECT_EQ(debris.statics[0]->material, "walls");
+  sim::MaterialTable& m = debris.system->materials();
+  const int walls = m.find("walls"), crate = debris.system->bodies()[0].material, can = debris.system->bodies()[1].material;
+  ASSERT_GE(walls, 0);
+  EXPECT_EQ(m.name(can), "tin");
+  const sim::ContactMaterial& pair = m.get(crate, walls);
+  EXPECT_EQ(pair.restitution, 0.2);
+  EXPECT_EQ(pair.static_friction, 0.9);
+  EXPECT_EQ(pair.kinetic_friction, 0.6);
+  const sim::ContactMaterial& other = m.get(can, walls);
+  EXPECT_EQ(other.restitution, 0.7);
+  EXPECT_EQ(other.static_friction, 0.8);
+  EXPECT_EQ(other.kinetic_friction, 0.3);
+  EXPECT_FALSE(debris.system->bodies()[1].resolved);
+  EXPECT_TRUE(debris.system->bodies()[0].resolved);
 }
 
 }  // namespace

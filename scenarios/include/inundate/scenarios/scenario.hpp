@@ -312,6 +312,26 @@ struct VerticalSection {
   std::array<double, 2> to{0, 0};
 };
 
+// Restitution and friction of debris contacts (`contacts`, FORMAT.md): a default for every pair of materials and
+// entries for named pairs. Material names are the debris nodes' `material`s and `walls` (the case's static solids:
+// domain walls, tanks, ground, buildings).
+struct ContactMaterialSettings {
+  double restitution = 0.5;       // e ∈ [0, 1] (energy: W_r = e² W_c)
+  double static_friction = 0.5;   // μ_s ≥ 0
+  double kinetic_friction = 0.4;  // 0 ≤ μ_k ≤ μ_s
+};
+inline constexpr const char* kStaticMaterial = "walls";
+struct ContactPairSpec {
+  std::string name;
+  std::vector<std::string> materials;  // two names (the same twice: a material against itself)
+  ContactMaterialSettings material;
+  int source_line = 0;
+};
+struct ContactSettings {
+  ContactMaterialSettings fallback;  // the keys restitution, static_friction, kinetic_friction
+  std::vector<ContactPairSpec> pairs;
+};
+
 struct Scenario {
   std::string name;
   std::string source_file;  // the file it was loaded from
@@ -323,6 +343,7 @@ struct Scenario {
   SolverSettings solver;
   OutputSettings outputs;
   std::vector<SceneNode> scene;
+  ContactSettings contacts;
   // City data (issue 3): the projected CRS (e.g. "EPSG:6677" or WKT) and the local origin in it (easting,
   // northing; local z = CRS height). Required when the scene has terrain, buildings or CRS/lon-lat gauges.
   std::string crs;
