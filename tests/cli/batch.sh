@@ -32,7 +32,7 @@ field() {
 cat >sweep.yaml <<EOF
 # 4 cases of 0.1 s each (about 60 steps)
 scenario: $yaml
-set: {duration: 0.1}
+set: {duration: 0.3}  # long enough (about 0.3 s a case) that SIGTERM finds a case running
 sweep:
   mode: product
   parameters:
@@ -58,10 +58,10 @@ grep -q "outputs: straight" "$tmp/stdout" || { fail "does not say where the outp
 # 2. The same batch stopped by SIGTERM once a case has completed (a background job ignores SIGINT).
 "$inundate" batch sweep.yaml --out stopped --jobs 2 --threads-per-job 1 >"$tmp/stdout" 2>"$tmp/stderr" &
 pid=$!
-for _ in $(seq 1 600); do  # until a case has completed, or 60 s
+for _ in $(seq 1 3000); do  # until a case has completed, or 60 s
   grep -ls '"status": "completed"' stopped/*/summary.json >/dev/null 2>&1 && break
   kill -0 "$pid" 2>/dev/null || break
-  sleep 0.1
+  sleep 0.02
 done
 kill -TERM "$pid" 2>/dev/null
 wait "$pid"
