@@ -72,10 +72,14 @@ geometry::SeedResult seed_from_case(sim::io::CaseData&& data) {
       seed.bounds_min[d] = std::min(seed.bounds_min[d], x[d]);
       seed.bounds_max[d] = std::max(seed.bounds_max[d], x[d]);
     }
-  std::int32_t bodies = -1;
-  for (std::int32_t b : seed.particles.body) bodies = std::max(bodies, b);
-  seed.debris_bodies = static_cast<std::size_t>(bodies + 1);
   return seed;
+}
+
+// Debris nodes of the scene (sub-resolution bodies have no particles to count them by).
+std::size_t count_debris(const std::vector<sc::SceneNode>& nodes) {
+  std::size_t n = 0;
+  for (const sc::SceneNode& node : nodes) n += (node.type == sc::NodeType::Debris) + count_debris(node.children);
+  return n;
 }
 
 sim::io::CaseData case_from_seed(const geometry::SeedResult& seed, const sc::Scenario& s, const std::string& hash) {
@@ -150,6 +154,7 @@ PreparedCase prepare_case(const sc::Scenario& scenario, const fs::path& out_dir,
   const auto t0 = std::chrono::steady_clock::now();
   if (!options.check_normals && sim::io::read_case_hash(report.case_path) == hash) {
     prepared.seed = seed_from_case(sim::io::read_case(report.case_path));
+    prepared.seed.debris_bodies = count_debris(scenario.scene);
     report.reused = true;
   } else {
     geometry::SeedOptions seed_options;
