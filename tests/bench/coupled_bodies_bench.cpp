@@ -1,6 +1,6 @@
 // The share of a coupled fluid–body step spent on the bodies (issue 5, benchmark): a 2D tank of still water
 // holding N neutrally buoyant boxes (10, 100, 1000) in a grid, at the same particle count for every N; a few
-// coupled steps each, timed as the fluid step (IsphSolver::step, with the constraint that keeps fluid out of
+// coupled steps each, for resolved and for drag-coupled (sub-resolution) boxes, timed as the fluid step (IsphSolver::step, with the constraint that keeps fluid out of
 // the bodies) and the body part (PhaseTimes::bodies: fluid loads, added mass, ETI contacts, body particles moved). Prints figures;
 // not a test. Usage: bench_coupled_bodies [steps per case, default 5]
 #include <omp.h>
@@ -34,7 +34,11 @@ int main(int argc, char** argv) {
   const double dx = 0.005, W = 2.0, H = 1.0, b = 0.03;  // boxes 30 × 15 mm (6 × 3 particles), on a 50 mm grid
   std::printf("coupled step, 2D tank %.1f x %.1f m of water, dx = %.3f m, boxes %.0f x %.0f mm (density 1000), "
               "%d steps per case, %d threads\n", W, H, dx, 1000 * b, 500 * b, steps, omp_get_max_threads());
-  std::printf("%6s %10s %10s %14s %14s %8s\n", "bodies", "particles", "body prt", "fluid step", "bodies", "share");
+  std::printf("%9s %6s %10s %10s %14s %14s %8s\n", "coupling", "bodies", "particles", "body prt", "fluid step", "bodies",
+              "share");
+  // Resolved: body particles, moving walls of the fluid. Drag: the same boxes as sub-resolution bodies, moved by
+  // the local flow (no particles; the fluid step is that of the tank alone).
+  for (const auto coupling : {scenarios::DebrisCoupling::Resolved, scenarios::DebrisCoupling::Drag})
   for (const int count : {10, 100, 1000}) {
     scenarios::Scenario s;
     s.name = "bench_coupled";
@@ -60,6 +64,7 @@ int main(int argc, char** argv) {
       d.debris.min = {x0, y0, 0};
       d.debris.max = {x0 + b, y0 + 0.5 * b, 0};
       d.debris.density = 1000.0;
+      d.debris.coupling = coupling;
       s.scene.push_back(d);
     }
     geometry::SeedResult seed = geometry::seed_particles(s);
@@ -77,7 +82,8 @@ int main(int argc, char** argv) {
     }
     // times.bodies: the body part of coupled_step; the rest is the fluid step (its constraint that keeps fluid
     // out of the bodies included).
-    std::printf("%6d %10zu %10zu %11.1f ms %11.1f ms %7.1f%%\n", count, p.size(), p.count(sim::Kind::Body),
+    std::printf("%9s %6d %10zu %10zu %11.1f ms %11.1f ms %7.1f%%\n",
+                coupling == scenarios::DebrisCoupling::Drag ? "drag" : "resolved", count, p.size(), p.count(sim::Kind::Body),
                 1e3 * (total - times.bodies) / steps, 1e3 * times.bodies / steps, 100.0 * times.bodies / total);
   }
   return 0;

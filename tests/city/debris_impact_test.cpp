@@ -61,7 +61,7 @@ scene:
   - {type: buildings, name: box, file: box.geojson, source_crs: "EPSG:6677", height: {rule: attribute, attribute: height}, id_attribute: id}
   - {type: sea, name: sea, level: 1}
   - {type: domain, name: site, min: [0, 0, -2], max: [40, 30, 12]}
-  - {type: debris, name: crate, min: [0, 0, 0], max: [2, 2, 1], density: 500, transform: {translation: [19, 14, 9]}}
+  - {type: debris, name: crate, min: [0, 0, 0], max: [2, 2, 1], density: 500, coupling: resolved, transform: {translation: [19, 14, 9]}}
 )");
   const scenarios::Scenario s = scenarios::load_scenario(dir / "scenario.yaml");
   tools::RunOptions options;

@@ -126,13 +126,15 @@ std::vector<LocalFlow> sample_local_flows(const Particles& p, const std::vector<
     const std::vector<std::uint32_t>& list = near[k];
     LocalFlow& f = flows[k];
     // The surface: the highest particle with two others within 1.5 Δx (a lone splash particle is not the sea),
-    // searched from the top down, so only the splash above it is tested (ties by index: the same on every run).
-    std::vector<std::uint32_t> by_height(list);
-    std::sort(by_height.begin(), by_height.end(), [&](std::uint32_t a, std::uint32_t c) {
-      return p.position[a][v] != p.position[c][v] ? p.position[a][v] > p.position[c][v] : a < c;
-    });
+    // tried from the top down, so only the splash above it is tested (ties: the first in particle order).
+    std::vector<char> rejected(list.size(), 0);
     double top = -1e300;
-    for (std::uint32_t s : by_height) {
+    for (std::size_t tries = 0; tries < list.size(); ++tries) {
+      std::size_t best = list.size();
+      for (std::size_t a = 0; a < list.size(); ++a)
+        if (!rejected[a] && (best == list.size() || p.position[list[a]][v] > p.position[list[best]][v])) best = a;
+      if (best == list.size()) break;
+      const std::uint32_t s = list[best];
       int links = 0;
       for (std::uint32_t t : list)
         if (t != s && norm2(p.position[t] - p.position[s]) < link2 && ++links >= 2) break;
@@ -140,17 +142,19 @@ std::vector<LocalFlow> sample_local_flows(const Particles& p, const std::vector<
         top = p.position[s][v];
         break;
       }
+      rejected[best] = 1;
     }
     if (top < -1e299) continue;
     f.wet = true;
     f.surface = top + 0.5 * dx;
+    // The velocity: the water beside the body, from 1.5 Δx below its bottom to Δx/2 above its top.
     const VerticalExtent e = vertical_extent(b, drag[k]);
-    const double ceiling = e.bottom + e.height + 0.5 * dx;
+    const double ceiling = e.bottom + e.height + 0.5 * dx, floor = e.bottom - 1.5 * dx;
     double sw = 0.0;
     Vec3 su{};
     for (std::uint32_t s : list) {
       const Vec3& x = p.position[s];
-      if (x[v] > ceiling) continue;
+      if (x[v] > ceiling || x[v] < floor) continue;
       double r2 = 0.0;
       for (int a = 0; a < horizontal; ++a) r2 += (x[a] - b.position[a]) * (x[a] - b.position[a]);
       const double q = 1.0 - std::sqrt(r2) / radius[k];

@@ -36,7 +36,7 @@ struct LocalFlow {
   bool wet = false;
   double surface = 0.0;     // η: the highest fluid particle within `radius` with two fluid neighbours, + Δx/2
   Vec3 velocity;            // weighted mean (1 − r/R)² of the fluid velocity over the particles within R
-                            // horizontally and below the body's top + Δx/2
+                            // horizontally, from 1.5 Δx below the body's bottom to Δx/2 above its top
   int samples = 0;          // particles in that mean
 };
 
