@@ -531,6 +531,7 @@ const Section<DebrisNode>& debris_section() {
           string_field("material", &D::material),
           choice_field("coupling", &D::coupling, debris_couplings()),
           number_field("drag_coefficient", &D::drag_coefficient, Range::positive()),
+          number_field("buoyant_fraction", &D::buoyant_fraction, Range::open_closed(0, 1)),
       },
       check_debris);
   return section;

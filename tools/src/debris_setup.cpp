@@ -142,7 +142,7 @@ DebrisSetup make_debris_setup(const scenarios::Scenario& s, const sim::Particles
           for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
         drag.half_extents = (hi - lo) * 0.5;
       }
-      drag.volume = body.mass * out.added_mass.ratio.back() / s.fluid.density;  // m / ρ_body
+      drag.volume = d.buoyant_fraction * body.mass * out.added_mass.ratio.back() / s.fluid.density;  // f m / ρ_body
       drag.drag_coefficient = d.drag_coefficient;
       out.added_mass.ratio.back() = 0.0;
       body.resolved = false;

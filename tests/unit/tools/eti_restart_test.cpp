@@ -68,11 +68,12 @@ TEST(eti_run, BodyOutputsAndBitwiseResume) {
 }
 
 // The scenario's contact materials reach the bodies' material table: the named pair (the crate's `default`
-// against the case's `walls`) and the default for every other pair; the walls' distance carries `walls`.
-TEST(eti_run, ContactMaterialsFromTheScenario) {
+// against the case's `walls`) and the default for every other pair; the walls' distance carries `walls`. A drag
+// body's buoyant fraction scales the volume its buoyancy counts.
+TEST(eti_run, ContactMaterialsAndBuoyantFractionFromTheScenario) {
   std::string text = testing::kTinyDamBreak;
   text += "      - {type: debris, name: crate, min: [0.3, 0], max: [0.38, 0.04], density: 600, coupling: resolved}\n"
-          "      - {type: debris, name: can, min: [0.5, 0], max: [0.52, 0.02], density: 300, material: tin}\n"
+          "      - {type: debris, name: can, min: [0.5, 0], max: [0.52, 0.02], density: 300, material: tin, buoyant_fraction: 0.5}\n"
           "contacts:\n  restitution: 0.7\n  static_friction: 0.8\n  kinetic_friction: 0.3\n  pairs:\n"
           "    - {name: crate_floor, materials: [default, walls], restitution: 0.2, static_friction: 0.9, kinetic_friction: 0.6}\n";
   const scenarios::Scenario s = scenarios::parse_scenario(text, "materials.yaml");
@@ -93,6 +94,10 @@ TEST(eti_run, ContactMaterialsFromTheScenario) {
   EXPECT_EQ(other.static_friction, 0.8);
   EXPECT_EQ(other.kinetic_friction, 0.3);
   EXPECT_FALSE(debris.system->bodies()[1].resolved);
+  // The can displaces half its volume (2D: 0.02 × 0.02 m² per metre).
+  ASSERT_EQ(debris.drag.size(), 1u);
+  EXPECT_EQ(debris.drag[0].body, 1);
+  EXPECT_NEAR(debris.drag[0].volume, 0.5 * 0.02 * 0.02, 1e-15);
   EXPECT_TRUE(debris.system->bodies()[0].resolved);
 }
 

@@ -154,6 +154,8 @@ struct DebrisNode {
   std::string material = "default";
   DebrisCoupling coupling = DebrisCoupling::Auto;
   double drag_coefficient = 1.1;   // drag coupling: C_d on the submerged projected area
+  double buoyant_fraction = 1.0;   // drag coupling: the part of the volume that displaces water (a car whose
+                                   // cabin floods: less than 1)
 };
 
 // The smallest extent of a box or cylinder debris node (m; 2D: of its x–y section); NaN for a mesh (the caller

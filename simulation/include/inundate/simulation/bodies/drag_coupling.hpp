@@ -27,7 +27,7 @@ namespace inundate::sim {
 struct DragBody {
   int body = -1;
   Vec3 half_extents;        // 2D: z unused
-  double volume = 0.0;      // m³ (2D: m² per metre)
+  double volume = 0.0;      // the volume that displaces water, m³ (2D: m² per metre): the box's, or a fraction of it
   double drag_coefficient = 1.1;
 };
 
