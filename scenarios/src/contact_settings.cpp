@@ -81,13 +81,7 @@ Field<ContactSettings> pairs_field() {
   field.shape = {"pairs", Shape::NamedList, false, "a list of contact pairs", &pair_section().schema()};
   field.read = [](const Value& value, ContactSettings& c) { c.pairs = read_pairs(value); };
   field.write = [](YAML::Emitter& out, const ContactSettings& c, int dimension) {
-    out << YAML::BeginSeq;
-    for (const ContactPairSpec& p : c.pairs) {
-      out << YAML::BeginMap;
-      pair_section().write(out, p, dimension);
-      out << YAML::EndMap;
-    }
-    out << YAML::EndSeq;
+    write_section_list(out, c.pairs, pair_section(), dimension);
   };
   field.written_if = [](const ContactSettings& c) { return !c.pairs.empty(); };
   return field;

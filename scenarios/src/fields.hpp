@@ -184,6 +184,19 @@ Field<T> choice_field(std::string key, E T::*member, Choices<E> choices, Need ne
   return field;
 }
 
+// A list of maps, each written by `section` ("[]" in flow style when empty).
+template <class T>
+void write_section_list(YAML::Emitter& out, const std::vector<T>& items, const Section<T>& section, int dimension) {
+  if (items.empty()) out << YAML::Flow;
+  out << YAML::BeginSeq;
+  for (const T& item : items) {
+    out << YAML::BeginMap;
+    section.write(out, item, dimension);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
 // A list of numbers whose length (and, when the key is absent, value) `defaults` gives per dimension.
 template <class T>
 Field<T> vector_field(std::string key, Vec T::*member, VectorDefault defaults, Need need = Need::Optional) {

@@ -91,14 +91,7 @@ std::vector<GaugeSpec> read_gauges(const Value& list) {
 }
 
 void write_gauges(YAML::Emitter& out, const std::vector<GaugeSpec>& gauges, int dimension) {
-  if (gauges.empty()) out << YAML::Flow;  // "gauges: []" rather than "[]" on a line of its own
-  out << YAML::BeginSeq;
-  for (const GaugeSpec& gauge : gauges) {
-    out << YAML::BeginMap;
-    gauge_section().write(out, gauge, dimension);
-    out << YAML::EndMap;
-  }
-  out << YAML::EndSeq;
+  write_section_list(out, gauges, gauge_section(), dimension);  // "gauges: []" when empty
 }
 
 Field<OutputSettings> gauges_field() {
@@ -143,13 +136,7 @@ Field<OutputSettings> transects_field() {
     outputs.transects = read_transects(value, outputs.gauges);
   };
   field.write = [](YAML::Emitter& out, const OutputSettings& outputs, int dimension) {
-    out << YAML::BeginSeq;
-    for (const TransectSpec& t : outputs.transects) {
-      out << YAML::BeginMap;
-      transect_section().write(out, t, dimension);
-      out << YAML::EndMap;
-    }
-    out << YAML::EndSeq;
+    write_section_list(out, outputs.transects, transect_section(), dimension);
   };
   field.written_if = [](const OutputSettings& outputs) { return !outputs.transects.empty(); };
   return field;

@@ -38,14 +38,6 @@ sim::Vec3 rotate_by(const std::array<double, 9>& R, const sim::Vec3& v) {
 }
 sim::Vec3 to_vec3(const scenarios::Vec& v) { return {v[0], v[1], v[2]}; }
 
-double mesh_smallest_extent(const std::vector<sim::Vec3>& vertices) {
-  if (vertices.empty()) return 0.0;
-  sim::Vec3 lo = vertices.front(), hi = lo;
-  for (const sim::Vec3& v : vertices)
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
-  return std::min({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-}
-
 }  // namespace
 
 DebrisSetup make_debris_setup(const scenarios::Scenario& s, const sim::Particles& particles) {
@@ -74,24 +66,18 @@ DebrisSetup make_debris_setup(const scenarios::Scenario& s, const sim::Particles
   for (std::size_t b = 0; b < shapes.size(); ++b) {
     const geometry::DebrisShapeData& shape = shapes[b];
     const scenarios::DebrisNode& d = shape.node->debris;
-    const bool resolved = d.shape == scenarios::DebrisShape::Mesh
-                              ? scenarios::debris_resolved(d, mesh_smallest_extent(shape.vertices), s.dx)
-                              : scenarios::debris_resolved(d, scenarios::debris_smallest_extent(d, dim), s.dx);
-    if (resolved && count[b] == 0)
-      throw std::runtime_error(shape.label + ": no body particles were seeded (smaller than dx = " +
-                               std::to_string(s.dx) + " m?)");
-    if (!resolved && count[b] != 0)
-      throw std::runtime_error(shape.label + ": the case has " + std::to_string(count[b]) +
-                               " particles of this drag-coupled body; rebuild the case");
     sim::RigidBody body;
     sim::Vec3 centre_node;  // centre of mass in the node frame
+    double volume = 0.0;    // m³ (2D: m² per metre)
+    sim::Vec3 box_half;     // half extents of the shape's bounding box in the node frame (2D: x, y)
     std::vector<sim::Vec3> verts;
     std::vector<std::array<std::uint32_t, 3>> tris;
     if (d.shape == scenarios::DebrisShape::Box) {
       const sim::Vec3 lo = to_vec3(d.min), hi = to_vec3(d.max);
       sim::Vec3 half = (hi - lo) * 0.5;
       if (dim == 2) half.z = 0.5;
-      const double volume = dim == 3 ? 8.0 * half.x * half.y * half.z : 4.0 * half.x * half.y;
+      volume = dim == 3 ? 8.0 * half.x * half.y * half.z : 4.0 * half.x * half.y;
+      box_half = half;
       const double density = d.density > 0.0 ? d.density : d.mass / volume;
       out.added_mass.ratio.push_back(s.fluid.density / density);
       body = sim::make_box_body(half, density, dim);
@@ -101,8 +87,8 @@ DebrisSetup make_debris_setup(const scenarios::Scenario& s, const sim::Particles
       sim::box_mesh(outline, verts, tris);
     } else if (d.shape == scenarios::DebrisShape::Cylinder) {
       const double hh = dim == 3 ? 0.5 * d.height : 0.5;
-      const double volume = dim == 3 ? std::numbers::pi * d.radius * d.radius * d.height
-                                     : std::numbers::pi * d.radius * d.radius;
+      volume = dim == 3 ? std::numbers::pi * d.radius * d.radius * d.height : std::numbers::pi * d.radius * d.radius;
+      box_half = {d.radius, d.radius, dim == 3 ? hh : 0.0};
       const double density = d.density > 0.0 ? d.density : d.mass / volume;
       out.added_mass.ratio.push_back(s.fluid.density / density);
       body = sim::make_cylinder_body(d.radius, hh, density, dim);
@@ -111,6 +97,11 @@ DebrisSetup make_debris_setup(const scenarios::Scenario& s, const sim::Particles
     } else {
       const sim::MassProperties unit = sim::mesh_mass_properties(shape.vertices, shape.triangles, 1.0);
       if (!(unit.mass > 0.0)) throw std::runtime_error(shape.label + ": the mesh encloses no volume");
+      volume = unit.mass;
+      sim::Vec3 lo = shape.vertices.front(), hi = lo;
+      for (const sim::Vec3& v : shape.vertices)
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
+      box_half = (hi - lo) * 0.5;
       const double density = d.density > 0.0 ? d.density : d.mass / unit.mass;
       out.added_mass.ratio.push_back(s.fluid.density / density);
       body = sim::make_mesh_body(shape.vertices, shape.triangles, density, 0.5 * s.dx);
@@ -118,6 +109,15 @@ DebrisSetup make_debris_setup(const scenarios::Scenario& s, const sim::Particles
       for (const sim::Vec3& v : shape.vertices) verts.push_back(v - unit.centre);
       tris = shape.triangles;
     }
+    double smallest = 2.0 * box_half.x;
+    for (int a = 1; a < dim; ++a) smallest = std::min(smallest, 2.0 * box_half[a]);
+    const bool resolved = scenarios::debris_resolved(d, smallest, s.dx);  // as the seeder decided
+    if (resolved && count[b] == 0)
+      throw std::runtime_error(shape.label + ": no body particles were seeded (smaller than dx = " +
+                               std::to_string(s.dx) + " m?)");
+    if (!resolved && count[b] != 0)
+      throw std::runtime_error(shape.label + ": the case has " + std::to_string(count[b]) +
+                               " particles of this drag-coupled body; rebuild the case");
     body.position = rotate_by(shape.rotation, centre_node) + shape.translation;
     if (dim == 2) {
       body.orientation = sim::Quat::from_axis_angle({0, 0, 1}, std::atan2(shape.rotation[3], shape.rotation[0]));
@@ -129,20 +129,11 @@ DebrisSetup make_debris_setup(const scenarios::Scenario& s, const sim::Particles
     if (dim == 2) body.velocity.z = 0.0, body.angular_velocity = {0, 0, body.angular_velocity.z};
     body.material = out.system->materials().id(d.material);
     if (!resolved) {
-      // Drag and buoyancy of the local flow on its box (a cylinder: its bounding box), no added mass.
+      // Drag and buoyancy of the local flow on its bounding box, no added mass.
       sim::DragBody drag;
       drag.body = static_cast<int>(b);
-      if (d.shape == scenarios::DebrisShape::Box) {
-        drag.half_extents = (to_vec3(d.max) - to_vec3(d.min)) * 0.5;
-      } else if (d.shape == scenarios::DebrisShape::Cylinder) {
-        drag.half_extents = {d.radius, d.radius, dim == 3 ? 0.5 * d.height : 0.0};
-      } else {
-        sim::Vec3 lo = shape.vertices.front(), hi = lo;
-        for (const sim::Vec3& v : shape.vertices)
-          for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
-        drag.half_extents = (hi - lo) * 0.5;
-      }
-      drag.volume = d.buoyant_fraction * body.mass * out.added_mass.ratio.back() / s.fluid.density;  // f m / ρ_body
+      drag.half_extents = box_half;
+      drag.volume = d.buoyant_fraction * volume;
       drag.drag_coefficient = d.drag_coefficient;
       out.added_mass.ratio.back() = 0.0;
       body.resolved = false;
