@@ -24,7 +24,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-jobs=$(nproc)
+source scripts/usable_cpus.sh
+jobs=$(usable_cpus)
+# A CGAL or OpenVDB translation unit takes up to about 1.5 GB to compile: no more jobs than memory allows.
+mem_kb=$(awk '/^MemAvailable:/ {print $2}' /proc/meminfo 2>/dev/null || echo 0)
+if [ "${mem_kb:-0}" -gt 0 ] && [ $(( mem_kb / 1500000 )) -lt "$jobs" ]; then jobs=$(( mem_kb / 1500000 )); fi
+[ "$jobs" -ge 1 ] || jobs=1
 cmake --preset release >/dev/null
 if [ $# -gt 0 ]; then
   cmake --build --preset release -j "$jobs" --target "$@"

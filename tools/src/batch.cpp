@@ -16,6 +16,7 @@
 #include "inundate/tools/run_scenario.hpp"
 #include "inundate/tools/run_summary.hpp"
 #include "inundate/tools/scenario_hash.hpp"
+#include "inundate/tools/usable_cpus.hpp"
 
 namespace inundate::tools {
 namespace {
@@ -92,7 +93,7 @@ class BatchRun {
     for (std::size_t i = 0; i < spec.cases.size(); ++i) outcomes_[i].name = spec.cases[i].name;
     const int jobs = std::max(1, options.jobs);
     jobs_ = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(1, spec.cases.size())));
-    const int hardware = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const int hardware = usable_cpus();
     threads_ = options.threads_per_job > 0 ? options.threads_per_job : std::max(1, hardware / jobs);
   }
 

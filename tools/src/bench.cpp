@@ -12,6 +12,7 @@
 #include "process_memory.hpp"
 #include "inundate/simulation/isph/isph_solver.hpp"
 #include "inundate/tools/solver_setup.hpp"
+#include "inundate/tools/usable_cpus.hpp"
 
 namespace inundate::tools {
 namespace {
@@ -46,7 +47,7 @@ scenarios::Scenario dam_break_3d(long target) {
 }  // namespace
 
 int run_bench(const BenchOptions& o) {
-  if (o.threads > 0) omp_set_num_threads(o.threads);
+  omp_set_num_threads(o.threads > 0 ? o.threads : default_threads());
   std::printf("inundate bench: 3D dam break, %d steps per size, %d threads, pressure solver %s\n", o.steps,
               omp_get_max_threads(), o.pressure_solver.c_str());
   std::printf("%10s %8s %9s %10s %10s %10s %10s %10s %8s %12s %10s\n", "particles", "dx[mm]", "first[s]", "step[s]",

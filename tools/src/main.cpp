@@ -157,7 +157,7 @@ int run_main(int argc, char** argv) {
       ->allow_extra_args(false);
   run->add_flag("--resume", run_args.resume,
                 "continue from DIR/checkpoint.h5 (same physics; the duration and outputs may change)");
-  run->add_option("--threads", run_args.threads, "OpenMP threads (default: all)")
+  run->add_option("--threads", run_args.threads, "OpenMP threads (default: OMP_NUM_THREADS, else the usable CPUs: affinity capped by the cgroup quota)")
       ->check(CLI::NonNegativeNumber)
       ->type_name("N");
 
@@ -205,7 +205,7 @@ int run_main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->type_name("N");
   batch->add_option("--threads-per-job", batch_args.threads_per_job,
-                    "OpenMP threads of each case (default: all cores / jobs, at least 1)")
+                    "OpenMP threads of each case (default: usable CPUs / jobs, at least 1)")
       ->check(CLI::NonNegativeNumber)
       ->type_name("M");
 
@@ -217,7 +217,7 @@ int run_main(int argc, char** argv) {
   bench->add_option("--steps", bench_args.steps, "timed steps per case after the first (default: 5)")
       ->check(CLI::PositiveNumber)
       ->type_name("K");
-  bench->add_option("--threads", bench_args.threads, "OpenMP threads (default: all)")
+  bench->add_option("--threads", bench_args.threads, "OpenMP threads (default: OMP_NUM_THREADS, else the usable CPUs: affinity capped by the cgroup quota)")
       ->check(CLI::NonNegativeNumber)
       ->type_name("N");
   bench->add_option("--pressure-solver", bench_args.pressure_solver,

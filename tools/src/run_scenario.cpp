@@ -1,4 +1,5 @@
 #include "inundate/tools/run_scenario.hpp"
+#include "inundate/tools/usable_cpus.hpp"
 
 #include <omp.h>
 
@@ -200,7 +201,7 @@ RunResult Run::execute() {
   InterruptGuard interrupt_guard;
   try {
     hash_ = scenario_hash(scenario_);
-    if (options_.threads > 0) omp_set_num_threads(options_.threads);
+    omp_set_num_threads(options_.threads > 0 ? options_.threads : default_threads());
     if (options_.resume) {
       start_resumed();
     } else {

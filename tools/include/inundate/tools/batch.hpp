@@ -59,7 +59,7 @@ BatchSpec load_batch(const std::filesystem::path& file);
 struct BatchOptions {
   std::filesystem::path out_dir;
   int jobs = 1;             // cases run at the same time (std::thread workers)
-  int threads_per_job = 0;  // RunOptions::threads of every case; 0: max(1, hardware threads / jobs)
+  int threads_per_job = 0;  // RunOptions::threads of every case; 0: max(1, usable_cpus() / jobs)
   std::function<void(std::string)> log;  // every message line (those of the runs prefixed "NAME: "); spdlog when empty
 };
 

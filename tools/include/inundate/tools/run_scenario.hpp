@@ -29,7 +29,7 @@ namespace inundate::tools {
 struct RunOptions {
   std::filesystem::path out_dir;
   bool resume = false;
-  int threads = 0;                          // > 0: omp_set_num_threads(threads); 0: OpenMP's default
+  int threads = 0;                          // > 0: omp_set_num_threads(threads); 0: default_threads() (usable_cpus.hpp)
   bool progress_bar = stderr_is_terminal();  // false: a log line per snapshot interval instead
   std::function<void(std::string)> log;     // every message line; spdlog when empty
 };
