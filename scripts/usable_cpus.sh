@@ -4,7 +4,7 @@
 # OpenMP threads on two CPUs' worth of time made the test suite some 10-40x slower (a CI run took 78 min).
 usable_cpus() {
   local n quota period
-  n=$(nproc 2>/dev/null || echo 1)
+  n=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc 2>/dev/null || echo 1)  # nproc itself honours OMP_NUM_THREADS
   local dir q p
   dir="/sys/fs/cgroup$(sed -n 's/^0:://p' /proc/self/cgroup 2>/dev/null | head -n 1)"
   if [ -r /sys/fs/cgroup/cpu.max ] || [ -r "$dir/cpu.max" ]; then   # cgroup v2: "QUOTA PERIOD" or "max PERIOD",
