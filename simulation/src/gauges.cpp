@@ -1,4 +1,5 @@
 #include "inundate/simulation/gauges.hpp"
+#include "inundate/simulation/block_sums.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,30 +9,15 @@
 namespace inundate::sim {
 namespace {
 
-// Σ over the particles closer than `support` to `at` of term(i, W(r)) (four components), summed over fixed blocks of
-// particles in parallel and then the blocks in order: the same bits on any number of threads.
+// Σ over the particles closer than `support` to `at` of term(i, W(r)) (four components), in fixed blocks
+// (block_sums.hpp): the same bits on any number of threads.
 template <class Term>
 std::array<double, 4> weighted_sums_near(const Particles& p, const Vec3& at, double support, const Kernel& kernel,
                                        Term term) {
-  constexpr std::int64_t kBlock = 4096;
-  const auto N = static_cast<std::int64_t>(p.size());
-  const std::int64_t blocks = (N + kBlock - 1) / kBlock;
-  std::vector<std::array<double, 4>> partial(static_cast<std::size_t>(blocks), std::array<double, 4>{});
-#pragma omp parallel for schedule(static)
-  for (std::int64_t b = 0; b < blocks; ++b) {
-    std::array<double, 4> sum{};
-    for (std::int64_t i = b * kBlock; i < std::min(N, (b + 1) * kBlock); ++i) {
-      const double r = norm(p.position[i] - at);
-      if (r >= support) continue;
-      const std::array<double, 4> t = term(static_cast<std::size_t>(i), kernel.value(r));
-      for (int k = 0; k < 4; ++k) sum[k] += t[k];
-    }
-    partial[b] = sum;
-  }
-  std::array<double, 4> total{};
-  for (const auto& s : partial)
-    for (int k = 0; k < 4; ++k) total[k] += s[k];
-  return total;
+  return block_sums<4>(static_cast<std::int64_t>(p.size()), [&](std::int64_t i) {
+    const double r = norm(p.position[i] - at);
+    return r < support ? term(static_cast<std::size_t>(i), kernel.value(r)) : std::array<double, 4>{};
+  });
 }
 
 }  // namespace

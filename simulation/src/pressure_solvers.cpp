@@ -17,27 +17,15 @@
 #include <cmath>
 #include <vector>
 
+#include "inundate/simulation/block_sums.hpp"
 #include "inundate/simulation/pressure_solver.hpp"
 
 namespace inundate::sim {
 namespace {
 
-// Σ a_i b_i summed per fixed block, then blocks in order: reproducible for any thread count.
+// Σ a_i b_i in fixed blocks (block_sums.hpp): reproducible for any thread count.
 double dot(const std::vector<double>& a, const std::vector<double>& b) {
-  constexpr std::int64_t kBlock = 4096;
-  const auto n = static_cast<std::int64_t>(a.size());
-  const std::int64_t blocks = (n + kBlock - 1) / kBlock;
-  std::vector<double> partial(static_cast<std::size_t>(blocks), 0.0);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t k = 0; k < blocks; ++k) {
-    double sum = 0.0;
-    const std::int64_t end = std::min(n, (k + 1) * kBlock);
-    for (std::int64_t i = k * kBlock; i < end; ++i) sum += a[i] * b[i];
-    partial[k] = sum;
-  }
-  double total = 0.0;
-  for (double v : partial) total += v;
-  return total;
+  return block_sums<1>(static_cast<std::int64_t>(a.size()), [&](std::int64_t i) { return std::array<double, 1>{a[i] * b[i]}; })[0];
 }
 
 // 1/a_ii per row (1 where the diagonal is zero).

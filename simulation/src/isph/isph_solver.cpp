@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "inundate/simulation/block_sums.hpp"
 #include "steps.hpp"
 
 namespace inundate::sim {
@@ -100,21 +101,21 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
 
   report.free_surface = isph::kernel_sums(p, c, number_density_, surface_);
   report.free_surface += isph::complete_free_surface(p, number_density_, c, surface_);
-  double volume_error = 0.0, volume_error_sum = 0.0, volume_sum = 0.0;
-  std::int64_t interior = 0;
-#pragma omp parallel for schedule(static) reduction(max : volume_error) reduction(+ : volume_error_sum, volume_sum, interior)
+  // The interior's |n/n0 − 1| (largest and sum), Σ n0/n and the count: statistics only, but summed over fixed
+  // blocks so that summary.json and the checkpoint do not depend on the thread count either.
+  auto interior_fluid = [&](std::int64_t i) { return p.kind[i] == Kind::Fluid && surface_[i] == 0; };
+  double volume_error = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : volume_error)
   for (std::int64_t i = 0; i < N; ++i)
-    if (p.kind[i] == Kind::Fluid && surface_[i] == 0) {
-      const double e = std::abs(number_density_[i] / n0_ - 1.0);
-      volume_error = std::max(volume_error, e);
-      volume_error_sum += e;
-      volume_sum += n0_ / number_density_[i];
-      ++interior;
-    }
+    if (interior_fluid(i)) volume_error = std::max(volume_error, std::abs(number_density_[i] / n0_ - 1.0));
+  const auto [volume_error_sum, volume_sum, interior] = block_sums<3>(N, [&](std::int64_t i) {
+    return interior_fluid(i) ? std::array<double, 3>{std::abs(number_density_[i] / n0_ - 1.0), n0_ / number_density_[i], 1.0}
+                             : std::array<double, 3>{};
+  });
   report.volume_error = volume_error;
-  report.volume_error_mean = interior > 0 ? volume_error_sum / static_cast<double>(interior) : 0.0;
+  report.volume_error_mean = interior > 0 ? volume_error_sum / interior : 0.0;
   report.interior_volume_error =
-      interior > 0 ? std::abs(volume_sum / static_cast<double>(interior) - 1.0) : 0.0;
+      interior > 0 ? std::abs(volume_sum / interior - 1.0) : 0.0;
 
   eddy_viscosity_.clear();
   if (config_.smagorinsky) isph::smagorinsky_viscosity(p, c, eddy_viscosity_);
