@@ -5,11 +5,11 @@
 //  - runup: H/d = 0.044 (the largest non-breaking H/d of the laboratory runup data) on a 1:19.85 beach; the
 //    maximum runup R/d within 15% of Synolakis's (1987) measurement at that H/d
 //    (tests/data/synolakis1987_solitary_runup_lab.csv; tests/data/scenarios/solitary_runup_2d.yaml).
-//    DISABLED (run it with --gtest_also_run_disabled_tests): at the resolution the criterion needs (H >= 2 dx,
-//    dx = d/47.5: 35 000 particles, 18 700 steps at CFL 0.2) it takes an estimated hour on 2 free cores, hours
-//    on the shared machine; and a still beach of this slope is not still in the solver yet — water at rest over
-//    a 1:19.85 polygon reaches 0.5 m/s within 0.1 s (a flat layer of the same depth stays under 3 mm/s), far
-//    above the wave's own 0.09 m/s, so the runup would measure that noise. See the README, "Wave maker".
+//    DISABLED (run it with --gtest_also_run_disabled_tests): as bundled the run diverges at t ≈ 3.3 s, before
+//    the wave reaches the beach, from the still shoreline (README, "The shoreline"). With
+//    --set solver.collision_distance=0.8 it runs the 14 s (14 min on one thread, 2026-12-18) and gives R/d = 0.265
+//    (0.188 with wall_friction: log_law), but the same run without a wave creeps up the beach to R/d 0.143 (0.067):
+//    the figure would be mostly the beach's own motion.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
