@@ -10,5 +10,5 @@ jobs=$(usable_cpus)
 # runs, and two 2-thread solver runs on two cores wait at each other's barriers (a 2D tank took 5.2 s so,
 # 0.95 s with one thread each; the whole suite 712 s against 218 s).
 export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}"
-echo "[test] $(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc) CPUs in the affinity mask, $jobs usable (that mask capped by any cgroup CPU quota): ctest -j $jobs, OMP_NUM_THREADS=$OMP_NUM_THREADS"
+echo "[test] $(affinity_cpus) CPUs in the affinity mask, $jobs usable (that mask capped by any cgroup CPU quota): ctest -j $jobs, OMP_NUM_THREADS=$OMP_NUM_THREADS"
 ctest --test-dir build/release --output-on-failure -j "$jobs" "$@"

@@ -2,9 +2,13 @@
 # affinity mask) capped by the cgroup CPU quota, which nproc does not see. In a container given two CPUs
 # of quota on a many-core host, nproc reports all the host's cores; as many build jobs, test jobs and
 # OpenMP threads on two CPUs' worth of time made the test suite some 10-40x slower (a CI run took 78 min).
+# The CPUs in the affinity mask (nproc itself honours OMP_NUM_THREADS and OMP_THREAD_LIMIT: asked without them).
+affinity_cpus() {
+  env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc 2>/dev/null || echo 1
+}
 usable_cpus() {
   local n quota period
-  n=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc 2>/dev/null || echo 1)  # nproc itself honours OMP_NUM_THREADS
+  n=$(affinity_cpus)
   local dir q p
   dir="/sys/fs/cgroup$(sed -n 's/^0:://p' /proc/self/cgroup 2>/dev/null | head -n 1)"
   if [ -r /sys/fs/cgroup/cpu.max ] || [ -r "$dir/cpu.max" ]; then   # cgroup v2: "QUOTA PERIOD" or "max PERIOD",

@@ -3,23 +3,7 @@
 # a mistyped --set key gets a did-you-mean, usage errors exit 2; --version and --help work.
 # Usage: bash bad_input.sh PATH/TO/inundate SOURCE_DIR
 set -u
-# Absolute paths: the script works in a temporary directory.
-inundate=$(realpath "$1")
-src=$(realpath "$2")
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-
-# Runs "$@", leaving the exit code in $rc and the output in $tmp/stdout, $tmp/stderr.
-run() {
-  "$@" >"$tmp/stdout" 2>"$tmp/stderr"
-  rc=$?
-}
+source "$(dirname "$0")/common.bash" "$@"
 
 count=0
 for file in "$src"/tests/data/scenarios/bad/*.yaml; do

@@ -5,21 +5,8 @@
 # anything runs; a failing case is recorded while the others complete.
 # Usage: bash batch.sh PATH/TO/inundate SOURCE_DIR
 set -u
-inundate=$(realpath "$1")
-src=$(realpath "$2")
+source "$(dirname "$0")/common.bash" "$@"
 yaml="$src/tests/data/cli/tiny_dam_break.yaml"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-run() {
-  "$@" >"$tmp/stdout" 2>"$tmp/stderr"
-  rc=$?
-}
 show() {
   echo "--- stdout"; cat "$tmp/stdout"; echo "--- stderr"; tail -n 30 "$tmp/stderr"
 }

@@ -4,21 +4,8 @@
 # steps, checkpoint particles); summary.json counts the particles that entered and left.
 # Usage: bash open_boundary_restart.sh PATH/TO/inundate SOURCE_DIR
 set -u
-inundate=$(realpath "$1")
-src=$(realpath "$2")
+source "$(dirname "$0")/common.bash" "$@"
 yaml="$src/scenarios/inflow_channel_2d/inflow_channel_2d.yaml"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-run() {
-  "$@" >"$tmp/stdout" 2>"$tmp/stderr"
-  rc=$?
-}
 show() {
   echo "--- stdout"; tail -n 20 "$tmp/stdout"; echo "--- stderr"; tail -n 20 "$tmp/stderr"
 }

@@ -6,19 +6,9 @@
 # a rotated building (tests/data/scenarios/good/harbour_3d.yaml), 0.06 s.
 # Usage: bash threads.sh PATH/TO/inundate SOURCE_DIR
 set -u
-inundate=$(realpath "$1")
-src=$(realpath "$2")
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-run() {
-  "$@" >"$tmp/stdout" 2>"$tmp/stderr"
-  rc=$?
+source "$(dirname "$0")/common.bash" "$@"
+run_ok() {  # run, and a failure unless it exits 0
+  run "$@"
   [ "$rc" -eq 0 ] || { fail "$* : exit code $rc"; cat "$tmp/stderr"; }
 }
 same() {  # same DIR_A DIR_B FILE...
@@ -40,18 +30,18 @@ cat >>bodies.yaml <<'YAML'
       - {type: debris, name: crate, min: [0.3, 0], max: [0.38, 0.04], density: 600, velocity: [0.1, 0], coupling: resolved}
       - {type: debris, name: can, min: [0.1, 0.1], max: [0.12, 0.12], density: 300, coupling: drag}
 YAML
-run "$inundate" run bodies.yaml --threads 1 --out one --set solver.collision_distance=0.8
-run "$inundate" run bodies.yaml --threads 2 --out two --set solver.collision_distance=0.8
+run_ok "$inundate" run bodies.yaml --threads 1 --out one --set solver.collision_distance=0.8
+run_ok "$inundate" run bodies.yaml --threads 2 --out two --set solver.collision_distance=0.8
 grep -q '"threads": 2' two/summary.json || fail "two/summary.json does not say 2 threads"
 same one two run.h5 checkpoint.h5 gauges.csv bodies.csv
-run "$inundate" run bodies.yaml --threads 2 --out half --set solver.collision_distance=0.8 --set duration=0.025
-run "$inundate" run bodies.yaml --threads 2 --out half --set solver.collision_distance=0.8 --resume
+run_ok "$inundate" run bodies.yaml --threads 2 --out half --set solver.collision_distance=0.8 --set duration=0.025
+run_ok "$inundate" run bodies.yaml --threads 2 --out half --set solver.collision_distance=0.8 --resume
 same two half checkpoint.h5 gauges.csv bodies.csv
 
 # 2. 3D.
 harbour="$src/tests/data/scenarios/good/harbour_3d.yaml"
-run "$inundate" run "$harbour" --threads 1 --out one3d --set duration=0.06
-run "$inundate" run "$harbour" --threads 2 --out two3d --set duration=0.06
+run_ok "$inundate" run "$harbour" --threads 1 --out one3d --set duration=0.06
+run_ok "$inundate" run "$harbour" --threads 2 --out two3d --set duration=0.06
 same one3d two3d run.h5 checkpoint.h5 gauges.csv
 
 [ "$failures" -eq 0 ] && echo "threads: 1 and 2 threads give the same runs" && exit 0

@@ -5,16 +5,8 @@
 # and the context mesh, and a completed summary.
 # Usage: bash yokosuka.sh PATH/TO/inundate SOURCE_DIR
 set -u
-inundate=$(realpath "$1")
-src=$(realpath "$2")
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "$0")/common.bash" "$@"
 out="$tmp/yokosuka"
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
 
 "$inundate" run "$src/scenarios/yokosuka/yokosuka.yaml" --out "$out" --set duration=1.5 >"$tmp/log" 2>&1
 rc=$?
