@@ -71,3 +71,6 @@ target_link_libraries(bench_coupled_bodies PRIVATE inundate_tools)
 # How the one-particle-thick water at a shoreline couples along the slope (a diagnostic; README, "The shoreline").
 add_executable(probe_shoreline_film ${CMAKE_CURRENT_SOURCE_DIR}/bench/shoreline_film_probe.cpp)
 target_link_libraries(probe_shoreline_film PRIVATE inundate_tools)
+# Diagnostic: growth rates of still water over a slope from one step's Jacobian (README, "The shoreline").
+add_executable(probe_shoreline_jacobian ${CMAKE_CURRENT_SOURCE_DIR}/bench/shoreline_jacobian_probe.cpp)
+target_link_libraries(probe_shoreline_jacobian PRIVATE inundate_tools Eigen3::Eigen)

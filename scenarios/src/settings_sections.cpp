@@ -383,6 +383,8 @@ const Section<SolverSettings>& solver_section() {
           number_field("wall_roughness", &S::wall_roughness, Range::non_negative()),
           bool_field("kernel_gradient_correction", &S::kernel_gradient_correction),
           number_field("collision_distance", &S::collision_distance, Range::closed(0, 1)),
+          bool_field("hydrostatic_surface", &S::hydrostatic_surface),
+          number_field("numerical_viscosity", &S::numerical_viscosity, Range::non_negative()),
           number_field("dt_max", &S::dt_max, Range::positive()),
           number_field("dt_initial", &S::dt_initial, Range::non_negative()),
           integer_field("reorder_interval", &S::reorder_interval, Range::at_least(1)),

@@ -17,9 +17,14 @@ using namespace inundate;
 
 namespace {
 
-void still_water_over_a_slope(double duration) {
+// `hydrostatic`: solver.hydrostatic_surface with solver.numerical_viscosity 1e-4 m²/s, the shoreline setting.
+void still_water_over_a_slope(double duration, bool hydrostatic = false) {
   const double dx = inundate::testing::kStillSlopeDx, H = inundate::testing::kStillSlopeDepth, slope = inundate::testing::kStillSlope;
-  const scenarios::Scenario s = inundate::testing::still_slope_scene(duration);
+  scenarios::Scenario s = inundate::testing::still_slope_scene(duration);
+  if (hydrostatic) {
+    s.solver.hydrostatic_surface = true;
+    s.solver.numerical_viscosity = 1e-4;
+  }
 
   auto seed = geometry::seed_particles(s);
   sim::IsphSolver solver(tools::make_isph_config(s, seed));
@@ -43,12 +48,13 @@ void still_water_over_a_slope(double duration) {
     }
   }
   const double c = std::sqrt(9.81 * H);
-  std::printf("[still water over a 1:10 slope, dx=%.3f, t=%.1f s, %lld steps] max speed %.2e m/s where at least 3 dx "
+  std::printf("[still water over a 1:10 slope, dx=%.3f, t=%.1f s, %lld steps%s] max speed %.2e m/s where at least 3 dx "
               "deep (%zu particles; threshold %.2e), %.2e m/s at the shoreline (threshold %.2e)\n",
-              dx, t, static_cast<long long>(step), interior, interior_count, 0.005 * c, shore, 0.05 * c);
+              dx, t, static_cast<long long>(step), hydrostatic ? ", hydrostatic surface" : "", interior, interior_count, 0.005 * c, shore, (hydrostatic ? 0.005 : 0.05) * c);
   EXPECT_GT(interior_count, 500u);
   EXPECT_LT(interior, 0.005 * c);
-  EXPECT_LT(shore, 0.05 * c);
+  // With the hydrostatic surface the shoreline is held to the interior's threshold.
+  EXPECT_LT(shore, (hydrostatic ? 0.005 : 0.05) * c);
 }
 
 }  // namespace
@@ -64,3 +70,7 @@ TEST(StillWaterOverASlope, StaysStillAwayFromTheShoreline) { still_water_over_a_
 // shoreline". The same breakdown stops the Synolakis runup case at t = 3.3 s, before its wave arrives.
 // Disabled until the shoreline is fixed; run it with --gtest_also_run_disabled_tests.
 TEST(StillWaterOverASlope, DISABLED_StaysStillForThreeSeconds) { still_water_over_a_slope(3.0); }
+
+// With solver.hydrostatic_surface and a numerical viscosity of 1e-4 m²/s (README, "The shoreline", 2026-12-18):
+// measured 6e-8 m/s after 12 s anywhere, the shoreline included (0.42 m/s at 12 s with the collisions instead).
+TEST(StillWaterOverASlope, HydrostaticSurfaceStaysStillForTwelveSeconds) { still_water_over_a_slope(12.0, true); }

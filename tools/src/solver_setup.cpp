@@ -38,6 +38,8 @@ sim::IsphConfig make_isph_config(const scenarios::Scenario& s, const geometry::S
   c.wall_roughness = s.solver.wall_roughness;
   c.kernel_gradient_correction = s.solver.kernel_gradient_correction;
   c.collision_distance = s.solver.collision_distance;
+  c.hydrostatic_surface = s.solver.hydrostatic_surface;
+  c.numerical_viscosity = s.solver.numerical_viscosity;
   c.dt_max = s.solver.dt_max;
   c.reorder_interval = s.solver.reorder_interval;
   double top = -1e300, bottom = 1e300;

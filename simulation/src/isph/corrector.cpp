@@ -12,6 +12,7 @@ void apply_pressure_gradient(const Particles& p, std::span<const double> pressur
   // The symmetric form p_j + p_i is consistent at the free surface only with p = 0 there: it takes the pressures
   // relative to the surface particles' value.
   const double surface_pair = 2.0 * c.surface_pressure;
+  const bool hydrostatic = c.config.hydrostatic_surface;
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) {
@@ -27,7 +28,8 @@ void apply_pressure_gradient(const Particles& p, std::span<const double> pressur
     for (const std::uint32_t j : c.list.row(i)) {
       const Vec3 xij = p.position[i] - p.position[j];
       const double f = c.kernel.gradient_factor(norm(xij));
-      if (sum_bracket) bracket.add(xij, f, c.volume, d == 3);
+      if (sum_bracket && !omitted_from_correction(p, surface, hydrostatic, static_cast<std::size_t>(i), j))
+        bracket.add(xij, f, c.volume, d == 3);
       if (p.kind[j] == Kind::Body) {  // the normal deceleration along the body's normal (body_pair_pressure_term)
         const MirrorTerms m = mirror_terms(p, static_cast<std::size_t>(i), j, u[i], dt, c.config);
         const double rho0 = c.config.density;
@@ -44,7 +46,9 @@ void apply_pressure_gradient(const Particles& p, std::span<const double> pressur
     }
     s *= c.volume;
     if (!corrected) s *= c.gradient_scale;
-    if (!L_given) L[i] = corrected ? bounded_inverse(bracket.matrix(), d, kCorrectionFloor) : identity;
+    if (!L_given)
+      L[i] = corrected ? bounded_inverse(bracket.matrix(), d, correction_floor(surface, hydrostatic, static_cast<std::size_t>(i)))
+                       : identity;
     if (corrected) {
       const Mat3& m = L[i];
       s = Vec3{m[0] * s.x + m[1] * s.y + m[2] * s.z, m[3] * s.x + m[4] * s.y + m[5] * s.z,

@@ -44,9 +44,10 @@ Mat3 bounded_inverse(const Mat3& m, int d, double floor) {
 }
 
 void correction_matrices(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& select,
-                         std::span<Mat3> L) {
+                         const std::vector<std::uint8_t>& surface, std::span<Mat3> L) {
   const auto N = static_cast<std::int64_t>(p.size());
   const int d = c.config.dimension;
+  const bool hydrostatic = c.config.hydrostatic_surface;
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (!(p.kind[i] == Kind::Fluid && (select.empty() || (select[i] & 1)))) {
@@ -56,10 +57,11 @@ void correction_matrices(const Particles& p, const StepContext& c, const std::ve
     const Vec3 xi = p.position[i];
     CorrectionBracket bracket;
     for (const std::uint32_t j : c.list.row(i)) {
+      if (omitted_from_correction(p, surface, hydrostatic, static_cast<std::size_t>(i), j)) continue;
       const Vec3 xij = xi - p.position[j];
       bracket.add(xij, c.kernel.gradient_factor(norm(xij)), c.volume, d == 3);
     }
-    L[i] = bounded_inverse(bracket.matrix(), d, kCorrectionFloor);
+    L[i] = bounded_inverse(bracket.matrix(), d, correction_floor(surface, hydrostatic, static_cast<std::size_t>(i)));
   }
 }
 

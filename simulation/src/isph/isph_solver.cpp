@@ -60,7 +60,8 @@ double IsphSolver::stable_time_step(const Particles& p) const {
   double dt = config_.dt_max;
   const double umax = std::max(std::sqrt(umax2), config_.reference_speed);
   if (umax > 0.0) dt = std::min(dt, config_.cfl * h / umax);                          // CFL
-  if (config_.viscosity > 0.0) dt = std::min(dt, 0.125 * h * h / config_.viscosity);  // viscous
+  const double nu = config_.viscosity + config_.numerical_viscosity;
+  if (nu > 0.0) dt = std::min(dt, 0.125 * h * h / nu);  // viscous
   const double g = norm(config_.gravity);
   if (g > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / g));                             // body force
   return dt;
@@ -163,7 +164,7 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
   const std::span<isph::Mat3> L = a.L;
   // The bodies' reactions need L before the corrector; without bodies the corrector sums it in its own pair loop.
   const bool bodies = p.count(Kind::Body) > 0;
-  if (bodies) isph::correction_matrices(p, c, corrected ? std::vector<std::uint8_t>{} : surface_, L);
+  if (bodies) isph::correction_matrices(p, c, corrected ? std::vector<std::uint8_t>{} : surface_, surface_, L);
   // Before the fluid velocities and positions change: the reaction of the same pair terms on body particles.
   if (bodies)
     isph::solid_reaction_forces(p, pressure, L, surface_, corrected, u_star_, eddy_viscosity_, dt, c, body_force_);

@@ -34,7 +34,7 @@ void predict_velocity(const Particles& p, const StepContext& c, double dt, const
                       std::vector<Vec3>& u_star) {
   const auto N = static_cast<std::int64_t>(p.size());
   u_star.resize(p.size());
-  const double nu = c.config.viscosity;
+  const double nu = c.config.viscosity + c.config.numerical_viscosity;  // molecular + numerical
   const bool eddy = !nu_t.empty();
   const bool friction = !wall_accel.empty();
   const Vec3 g = c.config.gravity;

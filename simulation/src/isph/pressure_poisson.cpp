@@ -91,6 +91,7 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
 
   const double rho0 = c.config.density;
   const double alpha = c.config.alpha;
+  const Vec3 g = c.config.gravity;
 #pragma omp parallel
   {
     std::vector<std::int32_t> columns;
@@ -100,7 +101,8 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
       const auto i = row_particle[r];
       columns.clear();
       values.clear();
-      double diagonal_sum = 0.0, known = 0.0, divergence = 0.0;
+      double diagonal_sum = 0.0, known = 0.0, divergence = 0.0, hydrostatic = 0.0;
+      bool surface_neighbour = false;
       for (const std::uint32_t j : c.list.row(i)) {
         const Vec3 xij = p.position[i] - p.position[j];
         const double r2 = norm2(xij);
@@ -111,6 +113,7 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
         double a = laplacian_weight(r2, F, c);
         if (p.is_water(j) && unknown[j] >= 0) a = static_cast<float>(a);  // as stored (see PoissonSystem)
         diagonal_sum += a;
+        hydrostatic += a * dot(g, xij);
         if (p.kind[j] == Kind::Open) {
           // An open-boundary particle: its pressure is prescribed (Dirichlet), A_ij (p_i − p_j) with p_j known.
           known -= a * p.pressure[j];
@@ -120,6 +123,7 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
           diagonal_sum -= a;
         } else if (unknown[j] < 0) {
           known -= a * c.surface_pressure;  // a free-surface particle: p_j prescribed
+          surface_neighbour = true;
         } else if (unknown[j] > r) {  // the upper triangle; A_ji of an earlier row is the same float
           columns.push_back(unknown[j]);
           values.push_back(static_cast<float>(a));  // row scaled by −1: positive diagonal
@@ -130,7 +134,12 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
       // off, the density deficit of the row below lowers its pressure and pulls the surface back.
       const double rho_n = rho0 * n[i] / c.n0;
       const double div = divergence * c.volume * c.gradient_scale;
-      const double source = (rho0 + alpha * rho_n) / dt * div + alpha * (rho0 - rho_n) / (dt * dt);
+      // hydrostatic_surface: Σ_j A_ij (q_i − q_j) with q = p − ρ0 g·x, i.e. ρ0 Σ_j A_ij g·x_ij on the source (zero
+      // where the support is full), and no α term in the rows under the surface (config.hpp).
+      const bool hydrostatic_row = c.config.hydrostatic_surface && surface_neighbour;
+      const double a_row = hydrostatic_row ? 0.0 : alpha;
+      double source = (rho0 + a_row * rho_n) / dt * div + a_row * (rho0 - rho_n) / (dt * dt);
+      if (hydrostatic_row) source += rho0 * hydrostatic;
       s.rhs[r] = -(source - known);
       sort_rows_by_column(columns, &values);
       s.encode_row(columns.data(), values.data(), static_cast<std::int64_t>(columns.size()), r, start[r]);

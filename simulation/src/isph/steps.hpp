@@ -81,11 +81,25 @@ struct CorrectionBracket {
 inline constexpr double kCorrectionFloor = 0.4;
 Mat3 bounded_inverse(const Mat3& m, int d, double floor);
 
+// With config.hydrostatic_surface a free-surface particle's correction matrix omits its free-surface fluid
+// neighbours (their pressure equals its own, so they add nothing to Σ_j (p_j − p_i) ∇W_ij, but through L they
+// made each surface particle's force depend on where its surface neighbours stood: an antisymmetric coupling
+// along a sloping surface that grew at 2–5 1/s, README "The shoreline"). What remains (walls, interior fluid) is a
+// sparser support: its eigenvalues are floored at kSurfaceCorrectionFloor, low enough that gravity stays balanced.
+inline constexpr double kSurfaceCorrectionFloor = 0.1;
+inline bool omitted_from_correction(const Particles& p, const std::vector<std::uint8_t>& surface, bool hydrostatic,
+                                    std::size_t i, std::size_t j) {
+  return hydrostatic && (surface[i] & 1) && p.kind[j] == Kind::Fluid && (surface[j] & 1);
+}
+inline double correction_floor(const std::vector<std::uint8_t>& surface, bool hydrostatic, std::size_t i) {
+  return hydrostatic && (surface[i] & 1) ? kSurfaceCorrectionFloor : kCorrectionFloor;
+}
+
 // Bonet & Lok (1999) correction matrices L_i = bounded_inverse(M_i), for fluid particles with `select[i] & 1` (all
-// fluid when `select` is empty); identity elsewhere. Only the steps after the pressure solve use L: computed then,
+// fluid when `select` is empty); identity elsewhere; `surface`: the free-surface flags (omitted_from_correction). Only the steps after the pressure solve use L: computed then,
 // it lives in the spent system's block. (Without bodies the corrector computes L itself, in its own pair loop.)
 void correction_matrices(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& select,
-                         std::span<Mat3> L);
+                         const std::vector<std::uint8_t>& surface, std::span<Mat3> L);
 
 // Smagorinsky eddy viscosity ν_t = (C_s Δx)² √(2 S:S) (METHODS.md, "Turbulence").
 void smagorinsky_viscosity(const Particles& p, const StepContext& c, std::vector<double>& nu_t);

@@ -39,6 +39,8 @@ TEST(Defaults, MinimalTwoDimensionalScenarioGetsEveryDefault) {
   EXPECT_EQ(scenario.solver.wall_roughness, solver.wall_roughness);
   EXPECT_EQ(scenario.solver.kernel_gradient_correction, solver.kernel_gradient_correction);
   EXPECT_EQ(scenario.solver.collision_distance, 0.0);
+  EXPECT_FALSE(scenario.solver.hydrostatic_surface);
+  EXPECT_EQ(scenario.solver.numerical_viscosity, 0.0);
   EXPECT_EQ(scenario.solver.dt_max, solver.dt_max);
   EXPECT_EQ(scenario.solver.dt_initial, solver.dt_initial);
   EXPECT_EQ(scenario.solver.reorder_interval, solver.reorder_interval);

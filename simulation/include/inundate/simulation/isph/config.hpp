@@ -34,6 +34,16 @@ struct IsphConfig {
   bool kernel_gradient_correction = true;
   // Fluid pairs closer than this many spacings collide inelastically (isph/collision.cpp); 0: off.
   double collision_distance = 0.0;
+  // A free surface consistent with still water (solver.hydrostatic_surface; README, "The shoreline"). The PPE rows
+  // next to the free surface take the Laplacian of p − ρ0 g·x: the hydrostatic part, which their truncated support
+  // does not reproduce, moves to the source, and those rows drop the α density term (the missing row above them is
+  // no density deficit). A free-surface particle's correction matrix omits its free-surface neighbours, whose
+  // pressure difference to it is zero by construction. Still water at a shoreline then stays still; violent
+  // impacts need the collisions with it (Buchner's tank loses a spray particle without them).
+  bool hydrostatic_surface = false;
+  // Added to ν in the viscous term (m²/s; solver.numerical_viscosity): the simplest form of SPH's artificial
+  // viscosity. With hydrostatic_surface, 1e-4 at Δx = 0.01 m damps the last growing mode of a thin layer on a slope.
+  double numerical_viscosity = 0.0;
   // Bed friction: the log law of the wall on fluid next to Kind::Wall particles (isph/wall_function.hpp), with
   // equivalent sand roughness k_s (m; 0 = smooth). Off: the molecular no-slip viscous term alone.
   bool wall_function = false;
