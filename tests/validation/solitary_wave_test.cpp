@@ -5,11 +5,12 @@
 //  - runup: H/d = 0.044 (the largest non-breaking H/d of the laboratory runup data) on a 1:19.85 beach; the
 //    maximum runup R/d within 15% of Synolakis's (1987) measurement at that H/d
 //    (tests/data/synolakis1987_solitary_runup_lab.csv; tests/data/scenarios/solitary_runup_2d.yaml).
-//    DISABLED (run it with --gtest_also_run_disabled_tests): as bundled the run diverges at t ≈ 3.3 s, before
-//    the wave reaches the beach, from the still shoreline (README, "The shoreline"). With
-//    --set solver.collision_distance=0.8 it runs the 14 s (14 min on one thread, 2026-12-18) and gives R/d = 0.265
-//    (0.188 with wall_friction: log_law), but the same run without a wave creeps up the beach to R/d 0.143 (0.067):
-//    the figure would be mostly the beach's own motion.
+//    DISABLED (run it with --gtest_also_run_disabled_tests; 12 min on one thread). Its still-water control below
+//    passes: with solver.hydrostatic_surface the beach no longer creeps (it crept to R/d 0.143 before). But the
+//    runup tongue breaks into clumps of 5–15 particles that slide up the beach at 0.5–0.7 m/s while the water
+//    behind them is at rest, and reach R/d = 0.299 (0.267 from the geometric shoreline; measured 0.182), 2026-12-18:
+//    a clump of free-surface particles takes its gradient correction from its wall neighbours alone, and their
+//    hydrostatic mirror then balances all of gravity, its component along the slope too (README, "The shoreline").
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -102,24 +103,99 @@ TEST(SolitaryWave, HeightAfterFiveDepthsWithinFivePercent) {
   std::filesystem::remove_all(out);
 }
 
+namespace {
+
+// The runup scenario, with the wave of `height` (m) instead of the file's.
+scenarios::Scenario runup_scenario(double height) {
+  scenarios::Scenario s = scenarios::load_scenario(std::string(INUNDATE_TEST_DATA) + "/scenarios/solitary_runup_2d.yaml");
+  for (auto& node : s.scene)
+    if (node.type == scenarios::NodeType::WaveMaker) node.wave_maker.height = height;
+  return s;
+}
+
+Timed run_runup(double height, const std::filesystem::path& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  tools::RunOptions o;
+  o.out_dir = out;
+  o.progress_bar = false;
+  o.log = [](const std::string&) {};
+  Timed timed{tools::run_scenario(runup_scenario(height), o), 0.0};
+  timed.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(timed.result.exit_code, tools::kExitCompleted) << timed.result.message;
+  return timed;
+}
+
+// The front gauge at the first row (the seeded still water's edge).
+double gauge_first(const tools::RunResult& r, const std::string& name) {
+  for (std::size_t i = 0; i < r.gauge_names.size(); ++i)
+    if (r.gauge_names[i] == name && !r.gauge_rows.empty()) return r.gauge_rows.front()[i + 1];
+  ADD_FAILURE() << "no gauge " << name;
+  return NAN;
+}
+
+// Setup of the scenario file: d = 0.38 m, H/d = 0.044, beach 1:19.85 from x = 0.76 m.
+constexpr double kRunupDepth = 0.38, kRunupHeightOverDepth = 0.044, kRunupCotBeta = 19.85;
+
+}  // namespace
+
+// R is the rise of the water's edge: R = (front_max − front_0)/cot β, front_0 the front gauge at t = 0. The
+// particles stand back from the bed by their clearance, so the seeded still water ends 1.5Δx·cot β = 0.24 m short
+// of the geometric shoreline (x = 8.303 m) and a one-particle runup tongue as far short of its true tip: measured
+// from the geometric shoreline, R/d would be 0.0317 lower. Printed both ways.
 TEST(SolitaryWave, DISABLED_RunupOnA1To19point85BeachAgainstSynolakis) {
-  // Setup of the scenario file: d = 0.38 m, H/d = 0.044, still shoreline at x = 8.303 m, beach 1:19.85.
-  const double d = 0.38, h_over_d = 0.044, shoreline = 0.76 + 19.85 * d, cot_beta = 19.85;
+  const double d = kRunupDepth, cot_beta = kRunupCotBeta, shoreline = 0.76 + cot_beta * d;
   const auto out = fresh_dir("solitary_runup");
-  const Timed run = run_file("solitary_runup_2d.yaml", out);
-  const double front = gauge_max(run.result, "front");
+  const Timed run = run_runup(kRunupHeightOverDepth * d, out);
+  const double front = gauge_max(run.result, "front"), front0 = gauge_first(run.result, "front");
   // The runup must have peaked before the end of the run: the front later than 0.5 s before the end is lower.
   const double duration = run.result.summary.duration;
   EXPECT_LT(gauge_max(run.result, "front", duration - 0.5), front) << "the runup had not peaked by the end";
-  const double runup = (front - shoreline) / cot_beta / d;
-  const double measured = measured_runup(h_over_d);
-  const double law = 2.831 * std::sqrt(cot_beta) * std::pow(h_over_d, 1.25);
-  const double incident = gauge_max(run.result, "offshore") - d;
+  const double runup = (front - front0) / cot_beta / d;
+  const double geometric = (front - shoreline) / cot_beta / d;
+  const double measured = measured_runup(kRunupHeightOverDepth);
+  const double law = 2.831 * std::sqrt(cot_beta) * std::pow(kRunupHeightOverDepth, 1.25);
+  // The still level the gauge reads at t = 0 (the seeded rows' top) is the reference of the incident height.
+  const double incident = gauge_max(run.result, "offshore") - gauge_first(run.result, "offshore");
   const double error = std::abs(runup - measured) / measured;
   std::printf("[solitary runup, H/d=0.044, 1:19.85, dx=d/47.5] R/d = %.4f vs %.3f measured (Synolakis 1987), error "
-              "%.3f (threshold 0.15); runup law 2.831 sqrt(cot b) (H/d)^1.25 = %.4f (not asserted); incident "
-              "H/d at x = 0.5 m: %.4f; run %.0f s\n",
-              runup, measured, error, law, incident / d, run.seconds);
+              "%.3f (threshold 0.15); from the geometric shoreline %.4f; front %.3f m (still edge %.3f m); runup law "
+              "2.831 sqrt(cot b) (H/d)^1.25 = %.4f (not asserted); incident H/d at x = 0.5 m: %.4f; run %.0f s\n",
+              runup, measured, error, geometric, front, front0, law, incident / d, run.seconds);
   EXPECT_LT(error, 0.15);
+  std::filesystem::remove_all(out);
+}
+
+// The control of the runup: the same beach and run without a wave (H = 1 µm) must stay where it is, or the runup
+// above would measure the beach's own motion (README, "The shoreline": without solver.hydrostatic_surface it
+// crept up the beach to R/d = 0.143 over the same 14 s). Thresholds: the front moves by under 2% of the measured
+// runup's distance along the beach, and no particle moves faster than 1 mm/s (the wave's own velocity is 8 cm/s).
+TEST(SolitaryWave, StillBeachStaysStillForTheRunupTime) {
+  const double d = kRunupDepth, cot_beta = kRunupCotBeta;
+  const auto out = fresh_dir("solitary_runup_still");
+  const Timed run = run_runup(1e-6, out);
+  const double creep = gauge_max(run.result, "front") - gauge_first(run.result, "front");
+  const double runup_distance = measured_runup(kRunupHeightOverDepth) * d * cot_beta;
+  double fastest = 0.0;
+  std::ifstream steps(out / "steps.csv");
+  std::string line, header;
+  std::getline(steps, header);
+  std::size_t column = 0;
+  for (std::size_t at = 0, k = 0; at != std::string::npos; ++k) {
+    const std::size_t next = header.find(',', at);
+    if (header.substr(at, next == std::string::npos ? std::string::npos : next - at) == "max_speed") column = k;
+    at = next == std::string::npos ? next : next + 1;
+  }
+  ASSERT_GT(column, 0u) << "steps.csv has no max_speed column";
+  while (std::getline(steps, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    for (std::size_t k = 0; k <= column && std::getline(ss, cell, ','); ++k)
+      if (k == column) fastest = std::max(fastest, std::stod(cell));
+  }
+  std::printf("[still beach, 1:19.85, dx=d/47.5, 14 s] the front moved %.4f m (threshold %.4f m, 2%% of the measured "
+              "runup's %.3f m along the beach); fastest particle %.2e m/s (threshold 1e-3); run %.0f s\n",
+              creep, 0.02 * runup_distance, runup_distance, fastest, run.seconds);
+  EXPECT_LT(creep, 0.02 * runup_distance);
+  EXPECT_LT(fastest, 1e-3);
   std::filesystem::remove_all(out);
 }

@@ -17,13 +17,13 @@ using namespace inundate;
 
 namespace {
 
-// `hydrostatic`: solver.hydrostatic_surface with solver.numerical_viscosity 1e-4 m²/s, the shoreline setting.
+// `hydrostatic`: solver.hydrostatic_surface with solver.numerical_viscosity 2e-4 m²/s, the shoreline setting.
 void still_water_over_a_slope(double duration, bool hydrostatic = false) {
   const double dx = inundate::testing::kStillSlopeDx, H = inundate::testing::kStillSlopeDepth, slope = inundate::testing::kStillSlope;
   scenarios::Scenario s = inundate::testing::still_slope_scene(duration);
   if (hydrostatic) {
     s.solver.hydrostatic_surface = true;
-    s.solver.numerical_viscosity = 1e-4;
+    s.solver.numerical_viscosity = 2e-4;
   }
 
   auto seed = geometry::seed_particles(s);
@@ -71,6 +71,6 @@ TEST(StillWaterOverASlope, StaysStillAwayFromTheShoreline) { still_water_over_a_
 // Disabled until the shoreline is fixed; run it with --gtest_also_run_disabled_tests.
 TEST(StillWaterOverASlope, DISABLED_StaysStillForThreeSeconds) { still_water_over_a_slope(3.0); }
 
-// With solver.hydrostatic_surface and a numerical viscosity of 1e-4 m²/s (README, "The shoreline", 2026-12-18):
+// With solver.hydrostatic_surface and a numerical viscosity of 2e-4 m²/s (README, "The shoreline", 2026-12-18):
 // measured 6e-8 m/s after 12 s anywhere, the shoreline included (0.42 m/s at 12 s with the collisions instead).
 TEST(StillWaterOverASlope, HydrostaticSurfaceStaysStillForTwelveSeconds) { still_water_over_a_slope(12.0, true); }

@@ -34,7 +34,7 @@ void predict_velocity(const Particles& p, const StepContext& c, double dt, const
                       std::vector<Vec3>& u_star) {
   const auto N = static_cast<std::int64_t>(p.size());
   u_star.resize(p.size());
-  const double nu = c.config.viscosity + c.config.numerical_viscosity;  // molecular + numerical
+  const double nu = c.config.viscosity, nu_num = c.config.numerical_viscosity;
   const bool eddy = !nu_t.empty();
   const bool friction = !wall_accel.empty();
   const Vec3 g = c.config.gravity;
@@ -51,7 +51,8 @@ void predict_velocity(const Particles& p, const StepContext& c, double dt, const
       const Vec3 xij = p.position[i] - p.position[j];
       const double r2 = norm2(xij);
       const double a = 2.0 * c.laplacian_scale * c.volume * c.kernel.gradient_factor(std::sqrt(r2)) * r2 / (r2 + c.eta2);
-      const double nu_ij = nu + (eddy ? 0.5 * (nu_t[i] + (p.kind[j] == Kind::Fluid ? nu_t[j] : nu_t[i])) : 0.0);
+      // The numerical viscosity between fluid particles only: at the bed it would add a no-slip shear ν_num u/Δx.
+      const double nu_ij = nu + (p.kind[j] == Kind::Fluid ? nu_num : 0.0) + (eddy ? 0.5 * (nu_t[i] + (p.kind[j] == Kind::Fluid ? nu_t[j] : nu_t[i])) : 0.0);
       lap += (p.velocity[i] - p.velocity[j]) * (a * nu_ij);
     }
     u_star[i] = p.velocity[i] + (lap + g + (friction ? wall_accel[i] : Vec3{})) * dt;

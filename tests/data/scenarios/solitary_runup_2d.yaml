@@ -2,16 +2,22 @@
 # Synolakis (1987) (tests/data/synolakis1987_solitary_runup_lab.csv: H/d = 0.044, R/d = 0.182, d = 37.97 cm).
 # Still depth d = 0.38 m; a Goring piston at x = 0; flat bed to the toe at x = 2d = 0.76 m, then the beach
 # y = (x − 0.76)/19.85 up to 1.4 d (x = 11.32 m); the still shoreline is at x = 0.76 + 19.85 d = 8.303 m.
-# dx = 0.008 m = d/47.5 puts 2.1 particles in H. The runup is the beach's height above the still water at the
-# farthest wet point: R = (front − 8.303)/19.85, `front` the leading edge of the water along x.
-# Used by tests/validation/solitary_wave_test.cpp (disabled: see there). 35 000 particles, Δt = 7.5e-4 s,
-# 18 700 steps to t = 14 s (the crest reaches the still shoreline at about 12.2 s by linear long-wave travel).
+# dx = 0.008 m = d/47.5 puts 2.1 particles in H (47 rows of water are seeded: the still level the gauges read is
+# 0.376 m). The runup is the rise of the water's edge: R = (front_max − front_0)/19.85, `front` the leading edge
+# of the water along x (the seeded still water ends at 8.064 m, 1.5Δx·19.85 short of the geometric shoreline).
+# The solver settings hold the still beach still (README, "The shoreline"): the hydrostatic surface with a
+# numerical viscosity between fluid particles, and the collisions for the runup tongue.
+# Used by tests/validation/solitary_wave_test.cpp (the runup is disabled: see there; its still-water control runs).
+# 35 000 particles, Δt = 7.7e-4 s, 18 282 steps to t = 14 s (12 min on one thread).
 name: solitary_runup_2d
 dimension: 2
 dx: 0.008
 duration: 14.0
 solver:
   cfl: 0.2
+  hydrostatic_surface: true
+  numerical_viscosity: 1.5e-4
+  collision_distance: 0.8
 outputs:
   snapshot_interval: 0
   checkpoint_interval: 0

@@ -41,8 +41,10 @@ struct IsphConfig {
   // pressure difference to it is zero by construction. Still water at a shoreline then stays still; violent
   // impacts need the collisions with it (Buchner's tank loses a spray particle without them).
   bool hydrostatic_surface = false;
-  // Added to ν in the viscous term (m²/s; solver.numerical_viscosity): the simplest form of SPH's artificial
-  // viscosity. With hydrostatic_surface, 1e-4 at Δx = 0.01 m damps the last growing mode of a thin layer on a slope.
+  // Added to ν in the viscous term between fluid particles (m²/s; solver.numerical_viscosity): the simplest form
+  // of SPH's artificial viscosity. Not at walls and bodies, where it would add a no-slip shear ν u/(Δx/2) that
+  // stops a thin runup tongue. With hydrostatic_surface, 2e-4 at Δx = 0.01 m damps the last growing mode of a
+  // thin layer on a slope (tests/bench/shoreline_jacobian_probe.cpp).
   double numerical_viscosity = 0.0;
   // Bed friction: the log law of the wall on fluid next to Kind::Wall particles (isph/wall_function.hpp), with
   // equivalent sand roughness k_s (m; 0 = smooth). Off: the molecular no-slip viscous term alone.
