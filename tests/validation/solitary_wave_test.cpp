@@ -42,9 +42,12 @@ struct Timed {
   double seconds = 0.0;
 };
 
-Timed run_file(const std::string& file, const std::filesystem::path& out) {
+scenarios::Scenario test_scenario(const std::string& file) {
+  return scenarios::load_scenario(std::string(INUNDATE_TEST_DATA) + "/scenarios/" + file);
+}
+
+Timed run_timed(const scenarios::Scenario& s, const std::filesystem::path& out) {
   const auto t0 = std::chrono::steady_clock::now();
-  const scenarios::Scenario s = scenarios::load_scenario(std::string(INUNDATE_TEST_DATA) + "/scenarios/" + file);
   tools::RunOptions o;
   o.out_dir = out;
   o.progress_bar = false;
@@ -55,12 +58,18 @@ Timed run_file(const std::string& file, const std::filesystem::path& out) {
   return timed;
 }
 
-// The largest finite value of gauge column `column` (1-based after time) over the rows with time in [t0, t1].
-double gauge_max(const tools::RunResult& r, const std::string& name, double t0 = -1e300, double t1 = 1e300) {
+// The column of gauge `name` in the gauge rows (1-based after time); 0 (and a failure) when there is none.
+std::size_t gauge_column(const tools::RunResult& r, const std::string& name) {
   std::size_t column = 0;
   for (std::size_t i = 0; i < r.gauge_names.size(); ++i)
     if (r.gauge_names[i] == name) column = i + 1;
   EXPECT_GT(column, 0u) << "no gauge " << name;
+  return column;
+}
+
+// The largest finite value of gauge `name` over the rows with time in [t0, t1].
+double gauge_max(const tools::RunResult& r, const std::string& name, double t0 = -1e300, double t1 = 1e300) {
+  const std::size_t column = gauge_column(r, name);
   double best = NAN;
   for (const auto& row : r.gauge_rows)
     if (column > 0 && row[0] >= t0 && row[0] <= t1 && std::isfinite(row[column]) &&
@@ -92,7 +101,7 @@ TEST(SolitaryWave, HeightAfterFiveDepthsWithinFivePercent) {
   // Setup of the scenario file: d = 0.5 m, H = 0.1 m, gauge_5d at S/2 + 5d with S = √(16Hd/3).
   const double d = 0.5, H = 0.1;
   const auto out = fresh_dir("solitary_height");
-  const Timed run = run_file("solitary_wave_height_2d.yaml", out);
+  const Timed run = run_timed(test_scenario("solitary_wave_height_2d.yaml"), out);
   const double crest = gauge_max(run.result, "gauge_5d") - d;
   const double error = std::abs(crest - H) / H;
   std::printf("[solitary wave, H/d=0.2, dx=d/25] crest height 5d from formation: %.4f m vs target %.4f m, error "
@@ -107,30 +116,16 @@ namespace {
 
 // The runup scenario, with the wave of `height` (m) instead of the file's.
 scenarios::Scenario runup_scenario(double height) {
-  scenarios::Scenario s = scenarios::load_scenario(std::string(INUNDATE_TEST_DATA) + "/scenarios/solitary_runup_2d.yaml");
+  scenarios::Scenario s = test_scenario("solitary_runup_2d.yaml");
   for (auto& node : s.scene)
     if (node.type == scenarios::NodeType::WaveMaker) node.wave_maker.height = height;
   return s;
 }
 
-Timed run_runup(double height, const std::filesystem::path& out) {
-  const auto t0 = std::chrono::steady_clock::now();
-  tools::RunOptions o;
-  o.out_dir = out;
-  o.progress_bar = false;
-  o.log = [](const std::string&) {};
-  Timed timed{tools::run_scenario(runup_scenario(height), o), 0.0};
-  timed.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(timed.result.exit_code, tools::kExitCompleted) << timed.result.message;
-  return timed;
-}
-
-// The front gauge at the first row (the seeded still water's edge).
+// Gauge `name` at the first row (t = 0: the seeded still water).
 double gauge_first(const tools::RunResult& r, const std::string& name) {
-  for (std::size_t i = 0; i < r.gauge_names.size(); ++i)
-    if (r.gauge_names[i] == name && !r.gauge_rows.empty()) return r.gauge_rows.front()[i + 1];
-  ADD_FAILURE() << "no gauge " << name;
-  return NAN;
+  const std::size_t column = gauge_column(r, name);
+  return column > 0 && !r.gauge_rows.empty() ? r.gauge_rows.front()[column] : NAN;
 }
 
 // Setup of the scenario file: d = 0.38 m, H/d = 0.044, beach 1:19.85 from x = 0.76 m.
@@ -145,7 +140,7 @@ constexpr double kRunupDepth = 0.38, kRunupHeightOverDepth = 0.044, kRunupCotBet
 TEST(SolitaryWave, DISABLED_RunupOnA1To19point85BeachAgainstSynolakis) {
   const double d = kRunupDepth, cot_beta = kRunupCotBeta, shoreline = 0.76 + cot_beta * d;
   const auto out = fresh_dir("solitary_runup");
-  const Timed run = run_runup(kRunupHeightOverDepth * d, out);
+  const Timed run = run_timed(runup_scenario(kRunupHeightOverDepth * d), out);
   const double front = gauge_max(run.result, "front"), front0 = gauge_first(run.result, "front");
   // The runup must have peaked before the end of the run: the front later than 0.5 s before the end is lower.
   const double duration = run.result.summary.duration;
@@ -172,7 +167,7 @@ TEST(SolitaryWave, DISABLED_RunupOnA1To19point85BeachAgainstSynolakis) {
 TEST(SolitaryWave, StillBeachStaysStillForTheRunupTime) {
   const double d = kRunupDepth, cot_beta = kRunupCotBeta;
   const auto out = fresh_dir("solitary_runup_still");
-  const Timed run = run_runup(1e-6, out);
+  const Timed run = run_timed(runup_scenario(1e-6), out);
   const double creep = gauge_max(run.result, "front") - gauge_first(run.result, "front");
   const double runup_distance = measured_runup(kRunupHeightOverDepth) * d * cot_beta;
   double fastest = 0.0;

@@ -48,13 +48,14 @@ void still_water_over_a_slope(double duration, bool hydrostatic = false) {
     }
   }
   const double c = std::sqrt(9.81 * H);
+  // With the hydrostatic surface the shoreline is held to the interior's threshold.
+  const double shore_threshold = (hydrostatic ? 0.005 : 0.05) * c;
   std::printf("[still water over a 1:10 slope, dx=%.3f, t=%.1f s, %lld steps%s] max speed %.2e m/s where at least 3 dx "
               "deep (%zu particles; threshold %.2e), %.2e m/s at the shoreline (threshold %.2e)\n",
-              dx, t, static_cast<long long>(step), hydrostatic ? ", hydrostatic surface" : "", interior, interior_count, 0.005 * c, shore, (hydrostatic ? 0.005 : 0.05) * c);
+              dx, t, static_cast<long long>(step), hydrostatic ? ", hydrostatic surface" : "", interior, interior_count, 0.005 * c, shore, shore_threshold);
   EXPECT_GT(interior_count, 500u);
   EXPECT_LT(interior, 0.005 * c);
-  // With the hydrostatic surface the shoreline is held to the interior's threshold.
-  EXPECT_LT(shore, (hydrostatic ? 0.005 : 0.05) * c);
+  EXPECT_LT(shore, shore_threshold);
 }
 
 }  // namespace

@@ -52,7 +52,8 @@ void predict_velocity(const Particles& p, const StepContext& c, double dt, const
       const double r2 = norm2(xij);
       const double a = 2.0 * c.laplacian_scale * c.volume * c.kernel.gradient_factor(std::sqrt(r2)) * r2 / (r2 + c.eta2);
       // The numerical viscosity between fluid particles only: at the bed it would add a no-slip shear ν_num u/Δx.
-      const double nu_ij = nu + (p.kind[j] == Kind::Fluid ? nu_num : 0.0) + (eddy ? 0.5 * (nu_t[i] + (p.kind[j] == Kind::Fluid ? nu_t[j] : nu_t[i])) : 0.0);
+      const bool fluid_pair = p.kind[j] == Kind::Fluid;
+      const double nu_ij = nu + (fluid_pair ? nu_num : 0.0) + (eddy ? 0.5 * (nu_t[i] + (fluid_pair ? nu_t[j] : nu_t[i])) : 0.0);
       lap += (p.velocity[i] - p.velocity[j]) * (a * nu_ij);
     }
     u_star[i] = p.velocity[i] + (lap + g + (friction ? wall_accel[i] : Vec3{})) * dt;

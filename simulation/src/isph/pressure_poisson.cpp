@@ -92,6 +92,7 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
   const double rho0 = c.config.density;
   const double alpha = c.config.alpha;
   const Vec3 g = c.config.gravity;
+  const bool hydrostatic_surface = c.config.hydrostatic_surface;
 #pragma omp parallel
   {
     std::vector<std::int32_t> columns;
@@ -113,7 +114,7 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
         double a = laplacian_weight(r2, F, c);
         if (p.is_water(j) && unknown[j] >= 0) a = static_cast<float>(a);  // as stored (see PoissonSystem)
         diagonal_sum += a;
-        hydrostatic += a * dot(g, xij);
+        if (hydrostatic_surface) hydrostatic += a * dot(g, xij);
         if (p.kind[j] == Kind::Open) {
           // An open-boundary particle: its pressure is prescribed (Dirichlet), A_ij (p_i − p_j) with p_j known.
           known -= a * p.pressure[j];
@@ -136,7 +137,7 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
       const double div = divergence * c.volume * c.gradient_scale;
       // hydrostatic_surface: Σ_j A_ij (q_i − q_j) with q = p − ρ0 g·x, i.e. ρ0 Σ_j A_ij g·x_ij on the source (zero
       // where the support is full), and no α term in the rows under the surface (config.hpp).
-      const bool hydrostatic_row = c.config.hydrostatic_surface && surface_neighbour;
+      const bool hydrostatic_row = hydrostatic_surface && surface_neighbour;
       const double a_row = hydrostatic_row ? 0.0 : alpha;
       double source = (rho0 + a_row * rho_n) / dt * div + a_row * (rho0 - rho_n) / (dt * dt);
       if (hydrostatic_row) source += rho0 * hydrostatic;

@@ -15,7 +15,7 @@ void solid_reaction_forces(const Particles& p, std::span<const double> pressure,
   force.assign(p.size(), Vec3{});
   const double V = c.volume;
   const double rho0 = c.config.density;
-  const double nu = c.config.viscosity;  // body pairs: molecular only (the numerical viscosity acts between fluid particles)
+  const double nu = c.config.viscosity;
   const bool eddy = !nu_t.empty();
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t s = 0; s < N; ++s) {

@@ -275,7 +275,7 @@ struct SolverSettings {
   bool kernel_gradient_correction = true;  // corrected difference-form pressure gradient (see README)
   double collision_distance = 0.0;      // fluid pairs closer than this × dx collide inelastically; 0 = off
   bool hydrostatic_surface = false;     // free surface consistent with still water (shorelines; README)
-  double numerical_viscosity = 0.0;     // m^2/s added to the fluid's viscosity in the viscous term
+  double numerical_viscosity = 0.0;     // m^2/s added to the viscosity between fluid particles
   double dt_max = 1.0e-2;               // upper bound on Δt (s)
   double dt_initial = 0.0;              // 0: chosen from the body-force limit
   int reorder_interval = 20;            // steps between reorders of particles by cell
