@@ -25,6 +25,7 @@
 //     kernel_gradient_correction: false
 //     collision_distance: 0         # [0, 1] (x dx; 0 = off)
 //     hydrostatic_surface: false    # bool (still water at a shoreline stays still)
+//     thin_layers: false            # bool, needs hydrostatic_surface (films on walls: prescribed pressure)
 //     numerical_viscosity: 0        # m^2/s, >= 0 (added to the viscosity between fluid particles)
 //     dt_max: 0.01                  # > 0
 //     dt_initial: 0                 # >= 0 and <= dt_max; 0 = from the body-force limit

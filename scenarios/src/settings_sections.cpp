@@ -184,6 +184,8 @@ Field<Transform> rotation_field() {
 }
 
 void check_initial_time_step(const MapView& map, const SolverSettings& solver) {
+  if (solver.thin_layers && !solver.hydrostatic_surface)
+    map.find("thin_layers")->fail("thin_layers needs hydrostatic_surface: true (it changes that option's free surface)");
   if (solver.dt_initial <= solver.dt_max) return;
   map.find("dt_initial")
       ->fail("dt_initial (" + format_number(solver.dt_initial) + ") is larger than dt_max (" +
@@ -384,6 +386,7 @@ const Section<SolverSettings>& solver_section() {
           bool_field("kernel_gradient_correction", &S::kernel_gradient_correction),
           number_field("collision_distance", &S::collision_distance, Range::closed(0, 1)),
           bool_field("hydrostatic_surface", &S::hydrostatic_surface),
+          bool_field("thin_layers", &S::thin_layers),
           number_field("numerical_viscosity", &S::numerical_viscosity, Range::non_negative()),
           number_field("dt_max", &S::dt_max, Range::positive()),
           number_field("dt_initial", &S::dt_initial, Range::non_negative()),

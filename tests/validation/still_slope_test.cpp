@@ -17,13 +17,15 @@ using namespace inundate;
 
 namespace {
 
-// `hydrostatic`: solver.hydrostatic_surface with solver.numerical_viscosity 2e-4 m²/s, the shoreline setting.
-void still_water_over_a_slope(double duration, bool hydrostatic = false) {
+// `hydrostatic`: solver.hydrostatic_surface with solver.numerical_viscosity 2e-4 m²/s, the shoreline setting;
+// `thin_layers`: solver.thin_layers besides.
+void still_water_over_a_slope(double duration, bool hydrostatic = false, bool thin_layers = false) {
   const double dx = inundate::testing::kStillSlopeDx, H = inundate::testing::kStillSlopeDepth, slope = inundate::testing::kStillSlope;
   scenarios::Scenario s = inundate::testing::still_slope_scene(duration);
   if (hydrostatic) {
     s.solver.hydrostatic_surface = true;
     s.solver.numerical_viscosity = 2e-4;
+    s.solver.thin_layers = thin_layers;
   }
 
   auto seed = geometry::seed_particles(s);
@@ -52,7 +54,7 @@ void still_water_over_a_slope(double duration, bool hydrostatic = false) {
   const double shore_threshold = (hydrostatic ? 0.005 : 0.05) * c;
   std::printf("[still water over a 1:10 slope, dx=%.3f, t=%.1f s, %lld steps%s] max speed %.2e m/s where at least 3 dx "
               "deep (%zu particles; threshold %.2e), %.2e m/s at the shoreline (threshold %.2e)\n",
-              dx, t, static_cast<long long>(step), hydrostatic ? ", hydrostatic surface" : "", interior, interior_count, 0.005 * c, shore, shore_threshold);
+              dx, t, static_cast<long long>(step), hydrostatic ? (thin_layers ? ", hydrostatic surface, thin layers" : ", hydrostatic surface") : "", interior, interior_count, 0.005 * c, shore, shore_threshold);
   EXPECT_GT(interior_count, 500u);
   EXPECT_LT(interior, 0.005 * c);
   EXPECT_LT(shore, shore_threshold);
@@ -75,3 +77,9 @@ TEST(StillWaterOverASlope, DISABLED_StaysStillForThreeSeconds) { still_water_ove
 // With solver.hydrostatic_surface and a numerical viscosity of 2e-4 m²/s (README, "The shoreline", 2026-12-18):
 // measured 6e-8 m/s after 12 s anywhere, the shoreline included (0.42 m/s at 12 s with the collisions instead).
 TEST(StillWaterOverASlope, HydrostaticSurfaceStaysStillForTwelveSeconds) { still_water_over_a_slope(12.0, true); }
+
+// With solver.thin_layers besides (README, "The shoreline", 2026-12-18, fourteenth session): the films up to 2.5 rows
+// thick are prescribed-pressure layers held against draining by the wall mirror. Measured 9.1e-5 m/s where deep and
+// 2.9e-4 m/s at the shoreline after 12 s (3e-8 without thin_layers): a mode at a step corner of the staircase wall
+// (x = 1.29–1.31 m) grows at about 1.1 1/s from 2e-7 m/s.
+TEST(StillWaterOverASlope, ThinLayersStayStillForTwelveSeconds) { still_water_over_a_slope(12.0, true, true); }

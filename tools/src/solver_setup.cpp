@@ -39,6 +39,7 @@ sim::IsphConfig make_isph_config(const scenarios::Scenario& s, const geometry::S
   c.kernel_gradient_correction = s.solver.kernel_gradient_correction;
   c.collision_distance = s.solver.collision_distance;
   c.hydrostatic_surface = s.solver.hydrostatic_surface;
+  c.thin_layers = s.solver.thin_layers;
   c.numerical_viscosity = s.solver.numerical_viscosity;
   c.dt_max = s.solver.dt_max;
   c.reorder_interval = s.solver.reorder_interval;

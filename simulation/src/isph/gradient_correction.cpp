@@ -57,7 +57,7 @@ void correction_matrices(const Particles& p, const StepContext& c, const std::ve
     const Vec3 xi = p.position[i];
     CorrectionBracket bracket;
     for (const std::uint32_t j : c.list.row(i)) {
-      if (omitted_from_correction(p, surface, hydrostatic, static_cast<std::size_t>(i), j)) continue;
+      if (omitted_from_correction(p, surface, c, static_cast<std::size_t>(i), j)) continue;
       const Vec3 xij = xi - p.position[j];
       bracket.add(xij, c.kernel.gradient_factor(norm(xij)), c.volume, d == 3);
     }

@@ -102,6 +102,10 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
 
   report.free_surface = isph::kernel_sums(p, c, number_density_, surface_);
   report.free_surface += isph::complete_free_surface(p, number_density_, c, surface_);
+  if (config_.hydrostatic_surface && config_.thin_layers) {
+    isph::thin_layer_pressures(p, c, surface_, surface_value_);
+    c.surface_value = surface_value_;
+  }
   // The interior's |n/n0 − 1| (largest and sum), Σ n0/n and the count: statistics only, but summed over fixed
   // blocks so that summary.json and the checkpoint do not depend on the thread count either.
   auto interior_fluid = [&](std::int64_t i) { return p.kind[i] == Kind::Fluid && surface_[i] == 0; };

@@ -1,5 +1,6 @@
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "steps.hpp"
 
@@ -35,6 +36,27 @@ std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<d
   const double limit = c.config.beta * c.n0, sparse = 0.8 * c.n0;
   const double lopsided = 0.25 * c.surface_asymmetry;
   std::int64_t count = 0;
+  const bool thin_layers = c.config.hydrostatic_surface && c.config.thin_layers;
+  // thin_layers: each fluid particle's column thickness over the wall (infinite away from walls); a particle
+  // is in a thin layer when its column and every fluid neighbour's are thin, so that a film's edge next to a
+  // resolved column (a staircase wall's riser, the deeper water) stays in the pressure equation.
+  std::vector<double> column;
+  if (thin_layers) {
+    column.assign(p.size(), std::numeric_limits<double>::infinity());
+#pragma omp parallel for schedule(dynamic, 1024)
+    for (std::int64_t i = 0; i < N; ++i) {
+      if (p.kind[i] != Kind::Fluid) continue;
+      const WallLayer w = wall_layer(p, c, static_cast<std::size_t>(i));
+      if (norm(w.normal) > 0.0) column[i] = w.thickness;
+    }
+  }
+  const double thin = kThinLayerRows * c.config.dx;
+  const auto in_thin_layer = [&](std::int64_t i) {
+    if (!(column[i] <= thin)) return false;
+    for (const std::uint32_t j : c.list.row(i))
+      if (p.kind[j] == Kind::Fluid && !(column[j] <= thin)) return false;
+    return true;
+  };
 #pragma omp parallel for schedule(dynamic, 1024) reduction(+ : count)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid) {
@@ -51,12 +73,58 @@ std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<d
       g += xij * c.kernel.gradient_factor(r);
     }
     n[i] = s;
-    if (s < limit && (s < sparse || norm(g) * c.volume > lopsided)) {
+    if ((s < limit && (s < sparse || norm(g) * c.volume > lopsided)) || (thin_layers && in_thin_layer(i))) {
       surface[i] = 1;
       ++count;
     }
   }
   return count;
+}
+
+WallLayer wall_layer(const Particles& p, const StepContext& c, std::size_t i) {
+  WallLayer w;
+  Vec3 sum{};
+  for (const std::uint32_t j : c.list.row(i))
+    if (p.kind[j] == Kind::Wall) sum += p.normal[j] * c.kernel.value(norm(p.position[i] - p.position[j]));
+  const double length = norm(sum);
+  if (length <= 0.0) return w;
+  w.normal = sum / length;
+  // The nearest wall particle's distance (not its offset along the mean normal, which a staircase wall's risers
+  // make uneven) is the particle's height above the wall, Δx/2 less the wall's face.
+  // `to_top`: over the fluid particles in the column over particle i (within 0.75Δx of its normal line), which a
+  // lattice's column over a slope of up to about 1:1 stays in; a same-row neighbour downslope is not above it.
+  double nearest = 1e300, above = 0.0;
+  Vec3 to_top{};
+  const double column2 = 0.5625 * c.config.dx * c.config.dx;
+  for (const std::uint32_t j : c.list.row(i)) {
+    const Vec3 xji = p.position[j] - p.position[i];
+    if (p.kind[j] == Kind::Wall) {
+      nearest = std::min(nearest, norm(xji));
+    } else if (p.kind[j] == Kind::Fluid) {
+      const double along = dot(xji, w.normal);
+      if (norm2(xji - w.normal * along) <= column2 && along > above) {
+        above = along;
+        to_top = xji;
+      }
+    }
+  }
+  w.thickness = nearest + above;
+  w.to_top = to_top;
+  return w;
+}
+
+void thin_layer_pressures(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& surface,
+                          std::vector<double>& value) {
+  const auto N = static_cast<std::int64_t>(p.size());
+  value.assign(p.size(), c.surface_pressure);
+  const double rho0 = c.config.density;
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (std::int64_t i = 0; i < N; ++i) {
+    if (p.kind[i] != Kind::Fluid || !(surface[i] & 1)) continue;
+    const WallLayer w = wall_layer(p, c, static_cast<std::size_t>(i));
+    if (norm(w.normal) > 0.0 && w.thickness <= kThinLayerRows * c.config.dx)
+      value[i] += rho0 * std::max(0.0, -dot(c.config.gravity, w.to_top));
+  }
 }
 
 double lattice_surface_asymmetry(const Kernel& kernel, double dx) {

@@ -123,7 +123,7 @@ void assemble_pressure_poisson(const Particles& p, const std::vector<double>& n,
           known -= a * solid_pressure_offset(p, static_cast<std::size_t>(i), j, u_star[i], dt, c.config);
           diagonal_sum -= a;
         } else if (unknown[j] < 0) {
-          known -= a * c.surface_pressure;  // a free-surface particle: p_j prescribed
+          known -= a * c.surface_pressure_of(j);  // a free-surface particle: p_j prescribed
           surface_neighbour = true;
         } else if (unknown[j] > r) {  // the upper triangle; A_ji of an earlier row is the same float
           columns.push_back(unknown[j]);
@@ -156,7 +156,7 @@ void scatter_pressure(const Particles& p, const std::vector<std::int32_t>& unkno
   for (std::int64_t i = 0; i < N; ++i)
     pressure[i] = unknown[i] >= 0              ? solution[unknown[i]]
                   : p.kind[i] == Kind::Open    ? p.pressure[i]
-                  : p.kind[i] == Kind::Fluid   ? c.surface_pressure
+                  : p.kind[i] == Kind::Fluid   ? c.surface_pressure_of(static_cast<std::size_t>(i))
                                                : 0.0;
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t s = 0; s < N; ++s) {

@@ -31,6 +31,10 @@ struct StepContext {
   // |Σ_j V ∇W_ij| of a particle in the top row of a half-filled lattice: the asymmetry of a flat free surface.
   double surface_asymmetry = 1.0;
   double surface_pressure = 0.0;  // config.surface_pressure: the pressure of the free-surface particles
+  // Per particle, where not empty (config.thin_layers): the free-surface particles' prescribed pressure,
+  // surface_pressure plus the film's hydrostatic pressure in thin layers (thin_layer_pressures).
+  std::span<const double> surface_value{};
+  double surface_pressure_of(std::size_t i) const { return surface_value.empty() ? surface_pressure : surface_value[i]; }
 };
 
 // |Σ_j V ∇W_ij| for a particle on the flat top of a lattice of spacing dx.
@@ -87,13 +91,34 @@ Mat3 bounded_inverse(const Mat3& m, int d, double floor);
 // along a sloping surface that grew at 2–5 1/s, README "The shoreline"). What remains (walls, interior fluid) is a
 // sparser support: its eigenvalues are floored at kSurfaceCorrectionFloor, low enough that gravity stays balanced.
 inline constexpr double kSurfaceCorrectionFloor = 0.1;
-inline bool omitted_from_correction(const Particles& p, const std::vector<std::uint8_t>& surface, bool hydrostatic,
+inline bool omitted_from_correction(const Particles& p, const std::vector<std::uint8_t>& surface, const StepContext& c,
                                     std::size_t i, std::size_t j) {
-  return hydrostatic && (surface[i] & 1) && p.kind[j] == Kind::Fluid && (surface[j] & 1);
+  // In a thin layer (config.thin_layers) prescribed pressures differ by the film's hydrostatic part: those pairs stay.
+  return c.config.hydrostatic_surface && (surface[i] & 1) && p.kind[j] == Kind::Fluid && (surface[j] & 1) &&
+         c.surface_pressure_of(i) == c.surface_pressure_of(j);
 }
 inline double correction_floor(const std::vector<std::uint8_t>& surface, bool hydrostatic, std::size_t i) {
   return hydrostatic && (surface[i] & 1) ? kSurfaceCorrectionFloor : kCorrectionFloor;
 }
+
+// The wall a fluid particle touches, for config.thin_layers: the kernel-weighted mean of its Kind::Wall
+// neighbours' normals (unit; zero when it has none) and the thickness along it of the water column it is in: from
+// the wall's face (Δx/2 beyond the nearest wall particle's centre) to the top of the highest fluid particle in the
+// column over it, itself included (a film of k rows on a flat wall: kΔx).
+struct WallLayer {
+  Vec3 normal{};
+  double thickness = 0.0;
+  Vec3 to_top{};  // from particle i to the highest fluid particle (along the normal) in the column over it
+};
+WallLayer wall_layer(const Particles& p, const StepContext& c, std::size_t i);
+// A layer this many rows thick or less: its pressure (≤ ρ0 g 2Δx) is not resolved by the kernel, and its
+// particles are free-surface (Dirichlet) particles under config.thin_layers.
+inline constexpr double kThinLayerRows = 2.5;
+// The prescribed pressure of each free-surface fluid particle (others: c.surface_pressure) under config.thin_layers:
+// c.surface_pressure, plus in a thin layer the hydrostatic pressure ρ0 g·(x_i − x_top) under the top of its column,
+// so that the pressure differences in the film and to the water next to it are those of a resolved layer.
+void thin_layer_pressures(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& surface,
+                          std::vector<double>& value);
 
 // Bonet & Lok (1999) correction matrices L_i = bounded_inverse(M_i), for fluid particles with `select[i] & 1` (all
 // fluid when `select` is empty); identity elsewhere; `surface`: the free-surface flags (omitted_from_correction). Only the steps after the pressure solve use L: computed then,

@@ -40,6 +40,7 @@ TEST(Defaults, MinimalTwoDimensionalScenarioGetsEveryDefault) {
   EXPECT_EQ(scenario.solver.kernel_gradient_correction, solver.kernel_gradient_correction);
   EXPECT_EQ(scenario.solver.collision_distance, 0.0);
   EXPECT_FALSE(scenario.solver.hydrostatic_surface);
+  EXPECT_FALSE(scenario.solver.thin_layers);
   EXPECT_EQ(scenario.solver.numerical_viscosity, 0.0);
   EXPECT_EQ(scenario.solver.dt_max, solver.dt_max);
   EXPECT_EQ(scenario.solver.dt_initial, solver.dt_initial);

@@ -51,6 +51,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{"solver: {dt_max: 0.001, dt_initial: 0.01}\n", 5,
                  "test.yaml:5:37: solver.dt_initial: dt_initial (0.01) is larger than dt_max (0.001); expected 0 <= "
                  "dt_initial <= dt_max"},
+        BadValue{"solver: {thin_layers: true}\n", 5,
+                 "test.yaml:5:23: solver.thin_layers: thin_layers needs hydrostatic_surface: true (it changes that "
+                 "option's free surface)"},
         BadValue{"solver: {reorder_interval: 0}\n", 5,
                  "test.yaml:5:28: solver.reorder_interval: 0 is out of range; allowed: reorder_interval >= 1"},
         BadValue{"fluid: {kinematic_viscosity: -1e-6}\n", 5,
@@ -70,12 +73,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{"solver:\n  zzz: 1\n", 6,
                  "test.yaml:6:3: solver.zzz: unknown key 'zzz' in solver; allowed keys: kernel, h_over_dx, cfl, "
                  "alpha, free_surface_beta, free_surface_pressure, ppe_tolerance, ppe_max_iterations, shifting, shifting_coefficient, "
-                 "shifting_scale, smagorinsky, smagorinsky_cs, wall_friction, wall_roughness, kernel_gradient_correction, collision_distance, hydrostatic_surface, numerical_viscosity, dt_max, dt_initial, reorder_interval"},
+                 "shifting_scale, smagorinsky, smagorinsky_cs, wall_friction, wall_roughness, kernel_gradient_correction, collision_distance, hydrostatic_surface, thin_layers, numerical_viscosity, dt_max, dt_initial, reorder_interval"},
         BadValue{"solver: 3\n", 5,
                  "test.yaml:5:9: solver: expected a map (keys: kernel, h_over_dx, cfl, alpha, "
                  "free_surface_beta, free_surface_pressure, ppe_tolerance, ppe_max_iterations, shifting, "
                  "shifting_coefficient, shifting_scale, smagorinsky, smagorinsky_cs, wall_friction, wall_roughness, kernel_gradient_correction, collision_distance, "
-                 "hydrostatic_surface, numerical_viscosity, dt_max, dt_initial, reorder_interval), got '3'"},
+                 "hydrostatic_surface, thin_layers, numerical_viscosity, dt_max, dt_initial, reorder_interval), got '3'"},
         BadValue{"gravity: [0, down]\n", 5, "test.yaml:5:14: gravity.1: expected a number, got 'down'"},
         BadValue{"gravity: -9.81\n", 5,
                  "test.yaml:5:10: gravity: expected a list of 2 numbers (one per dimension), got '-9.81'"}));

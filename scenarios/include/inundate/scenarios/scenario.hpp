@@ -275,6 +275,7 @@ struct SolverSettings {
   bool kernel_gradient_correction = true;  // corrected difference-form pressure gradient (see README)
   double collision_distance = 0.0;      // fluid pairs closer than this × dx collide inelastically; 0 = off
   bool hydrostatic_surface = false;     // free surface consistent with still water (shorelines; README)
+  bool thin_layers = false;             // with hydrostatic_surface: films on walls as prescribed-pressure layers
   double numerical_viscosity = 0.0;     // m^2/s added to the viscosity between fluid particles
   double dt_max = 1.0e-2;               // upper bound on Δt (s)
   double dt_initial = 0.0;              // 0: chosen from the body-force limit

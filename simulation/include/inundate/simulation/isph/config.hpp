@@ -41,6 +41,11 @@ struct IsphConfig {
   // pressure difference to it is zero by construction. Still water at a shoreline then stays still; violent
   // impacts need the collisions with it (Buchner's tank loses a spray particle without them).
   bool hydrostatic_surface = false;
+  // With hydrostatic_surface (solver.thin_layers; README, "The shoreline"): fluid in a layer on a wall no more than
+  // kThinLayerRows (2.5) rows thick, which the kernel cannot resolve a pressure in, is free-surface with a
+  // prescribed hydrostatic pressure under the top of its column (isph/number_density.cpp), and the wall mirror's
+  // along-wall part holds such a film against draining but does not carry it up the wall (isph/corrector.cpp).
+  bool thin_layers = false;
   // Added to ν in the viscous term between fluid particles (m²/s; solver.numerical_viscosity): the simplest form
   // of SPH's artificial viscosity. Not at walls and bodies, where it would add a no-slip shear ν u/(Δx/2) that
   // stops a thin runup tongue. With hydrostatic_surface, 2e-4 at Δx = 0.01 m damps the last growing mode of a

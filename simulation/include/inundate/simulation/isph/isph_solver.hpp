@@ -92,6 +92,7 @@ class IsphSolver {
   // work arrays, reused between steps
   std::vector<double> number_density_;
   std::vector<std::uint8_t> surface_;
+  std::vector<double> surface_value_;  // hydrostatic_surface: the free-surface particles' prescribed pressure
   std::vector<Vec3> u_star_;
   std::vector<std::int32_t> unknown_;
   std::vector<double> solution_;
