@@ -8,8 +8,9 @@
 // moves (README, "The shoreline").
 //
 // Arguments (all optional): hydrostatic_surface (0/1, default 1), x0 x1 (m, default 1.20 1.40), y0 y1 (m,
-// default 0.12 1), numerical_viscosity (m²/s, default 0), and "stiffness" to print the window's along-slope
-// stiffness matrix K_ab = ∂(along-slope acceleration of a)/∂(along-slope displacement of b) as well.
+// default 0.12 1), numerical_viscosity (m²/s, default 0), then in any order "stiffness" to print the window's
+// along-slope stiffness matrix K_ab = ∂(along-slope acceleration of a)/∂(along-slope displacement of b) as well, and
+// "thin_layers" to set solver.thin_layers (with hydrostatic_surface).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -36,13 +37,18 @@ int main(int argc, char** argv) {
   const double x0 = arg_or(argc, argv, 2, 1.20), x1 = arg_or(argc, argv, 3, 1.40);
   const double y0 = arg_or(argc, argv, 4, 0.12), y1 = arg_or(argc, argv, 5, 1.0);
   const double nu_num = arg_or(argc, argv, 6, 0.0);
-  const bool stiffness = argc > 7 && std::strcmp(argv[7], "stiffness") == 0;
+  bool stiffness = false, thin_layers = false;
+  for (int k = 7; k < argc; ++k) {
+    stiffness = stiffness || std::strcmp(argv[k], "stiffness") == 0;
+    thin_layers = thin_layers || std::strcmp(argv[k], "thin_layers") == 0;
+  }
 
   const scenarios::Scenario s = testing::still_slope_scene(1.0);
   const geometry::SeedResult seed = geometry::seed_particles(s);
   sim::IsphConfig config = tools::make_isph_config(s, seed);
   config.hydrostatic_surface = hydrostatic;
   config.numerical_viscosity = nu_num;
+  config.thin_layers = thin_layers && hydrostatic;
   config.ppe_tolerance = 1e-13;  // the perturbations are 1e-7: the solve's error must stay far below them
   const double dt = 1.5e-3, eps = 1e-7;
 
@@ -54,7 +60,8 @@ int main(int argc, char** argv) {
       window.push_back(i);
   const int M = static_cast<int>(window.size()), D = 4 * M;
   std::printf("%d fluid particles in x = %.3f..%.3f m, y = %.3f..%.3f m; hydrostatic_surface %d, numerical "
-              "viscosity %.1e m^2/s, dt %.1e s\n", M, x0, x1, y0, y1, hydrostatic ? 1 : 0, nu_num, dt);
+              "viscosity %.1e m^2/s, thin_layers %d, dt %.1e s\n", M, x0, x1, y0, y1, hydrostatic ? 1 : 0, nu_num,
+              config.thin_layers ? 1 : 0, dt);
   if (M == 0) return 1;
 
   // The window's state (x, y, u, v per particle) after one step from the seeded state with one entry perturbed.
