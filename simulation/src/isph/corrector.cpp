@@ -100,7 +100,7 @@ void apply_pressure_gradient(const Particles& p, std::span<const double> pressur
     u[i] -= s * scale;  // after the loop: the offsets above read u*_i
     if (thin_layer_candidate && !interior_neighbour)
       u[i] = hold_thin_layer_against_draining(u[i], times_L(s_mirror * c.volume) * (-scale),
-                                              wall_layer(p, c, static_cast<std::size_t>(i)).normal, c.config.gravity);
+                                              c.wall_layers[i].normal, c.config.gravity);
   }
 }
 

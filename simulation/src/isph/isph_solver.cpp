@@ -100,11 +100,12 @@ StepReport IsphSolver::step(Particles& p, double dt, std::int64_t step_index, Ph
   StepReport report;
   report.dt = dt;
 
-  report.free_surface = isph::kernel_sums(p, c, number_density_, surface_);
+  report.free_surface = isph::kernel_sums(p, c, number_density_, surface_, wall_layers_);
   report.free_surface += isph::complete_free_surface(p, number_density_, c, surface_);
   if (config_.hydrostatic_surface && config_.thin_layers) {
-    isph::thin_layer_pressures(p, c, surface_, surface_value_);
+    isph::thin_layer_pressures(p, c, surface_, wall_layers_, surface_value_);
     c.surface_value = surface_value_;
+    c.wall_layers = wall_layers_;
   }
   // The interior's |n/n0 − 1| (largest and sum), Σ n0/n and the count: statistics only, but summed over fixed
   // blocks so that summary.json and the checkpoint do not depend on the thread count either.

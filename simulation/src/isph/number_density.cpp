@@ -27,7 +27,7 @@ void lattice_operator_scales(const Kernel& kernel, double dx, double eta2, doubl
 }
 
 std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<double>& n,
-                         std::vector<std::uint8_t>& surface) {
+                         std::vector<std::uint8_t>& surface, std::vector<WallLayer>& layers) {
   const auto N = static_cast<std::int64_t>(p.size());
   const std::vector<Vec3>& x = p.position;
   n.resize(p.size());
@@ -40,21 +40,21 @@ std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<d
   // thin_layers: each fluid particle's column thickness over the wall (infinite away from walls); a particle
   // is in a thin layer when its column and every fluid neighbour's are thin, so that a film's edge next to a
   // resolved column (a staircase wall's riser, the deeper water) stays in the pressure equation.
-  std::vector<double> column;
+  layers.clear();
   if (thin_layers) {
-    column.assign(p.size(), std::numeric_limits<double>::infinity());
+    layers.assign(p.size(), WallLayer{});
 #pragma omp parallel for schedule(dynamic, 1024)
-    for (std::int64_t i = 0; i < N; ++i) {
-      if (p.kind[i] != Kind::Fluid) continue;
-      const WallLayer w = wall_layer(p, c, static_cast<std::size_t>(i));
-      if (norm(w.normal) > 0.0) column[i] = w.thickness;
-    }
+    for (std::int64_t i = 0; i < N; ++i)
+      if (p.kind[i] == Kind::Fluid) layers[i] = wall_layer(p, c, static_cast<std::size_t>(i));
   }
   const double thin = kThinLayerRows * c.config.dx;
+  const auto thin_column = [&](std::size_t i) {  // no wall in the support: not in a layer
+    return norm(layers[i].normal) > 0.0 && layers[i].thickness <= thin;
+  };
   const auto in_thin_layer = [&](std::int64_t i) {
-    if (!(column[i] <= thin)) return false;
+    if (!thin_column(static_cast<std::size_t>(i))) return false;
     for (const std::uint32_t j : c.list.row(i))
-      if (p.kind[j] == Kind::Fluid && !(column[j] <= thin)) return false;
+      if (p.kind[j] == Kind::Fluid && !thin_column(j)) return false;
     return true;
   };
 #pragma omp parallel for schedule(dynamic, 1024) reduction(+ : count)
@@ -114,14 +114,14 @@ WallLayer wall_layer(const Particles& p, const StepContext& c, std::size_t i) {
 }
 
 void thin_layer_pressures(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& surface,
-                          std::vector<double>& value) {
+                          std::span<const WallLayer> layers, std::vector<double>& value) {
   const auto N = static_cast<std::int64_t>(p.size());
   value.assign(p.size(), c.surface_pressure);
   const double rho0 = c.config.density;
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid || !(surface[i] & 1)) continue;
-    const WallLayer w = wall_layer(p, c, static_cast<std::size_t>(i));
+    const WallLayer& w = layers[i];
     if (norm(w.normal) > 0.0 && w.thickness <= kThinLayerRows * c.config.dx)
       value[i] += rho0 * std::max(0.0, -dot(c.config.gravity, w.to_top));
   }

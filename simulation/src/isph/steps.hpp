@@ -8,6 +8,7 @@
 
 #include "inundate/simulation/isph/config.hpp"
 #include "inundate/simulation/isph/symmetric_matrix.hpp"
+#include "inundate/simulation/isph/wall_layer.hpp"
 #include "inundate/simulation/kernels.hpp"
 #include "inundate/simulation/neighbours.hpp"
 #include "inundate/simulation/particles.hpp"
@@ -35,7 +36,10 @@ struct StepContext {
   // surface_pressure plus the film's hydrostatic pressure in thin layers (thin_layer_pressures).
   std::span<const double> surface_value{};
   double surface_pressure_of(std::size_t i) const { return surface_value.empty() ? surface_pressure : surface_value[i]; }
+  // Per particle, where not empty (config.thin_layers): wall_layer at the step's positions, from kernel_sums.
+  std::span<const WallLayer> wall_layers{};
 };
+WallLayer wall_layer(const Particles& p, const StepContext& c, std::size_t i);
 
 // |Σ_j V ∇W_ij| for a particle on the flat top of a lattice of spacing dx.
 double lattice_surface_asymmetry(const Kernel& kernel, double dx);
@@ -52,9 +56,11 @@ using Mat3 = SymmetricMatrix3;
 //  - the free surface (bit 1 of `surface`): a fluid particle with n_i < β n0 whose neighbourhood is also
 //    lopsided, |Σ_j V ∇W_ij| > 0.25 of a flat surface's value — so that fluid which merely expanded a little in
 //    the bulk does not switch to p = 0 — or with n_i < 0.8 n0 whatever its neighbourhood (spray, thin films);
+//  - with config.thin_layers (and hydrostatic_surface), every fluid particle's wall_layer in `layers` (emptied
+//    otherwise), and the particles of thin layers flagged free surface too.
 // Returns the count of fluid particles flagged free surface.
 std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<double>& n,
-                         std::vector<std::uint8_t>& surface);
+                         std::vector<std::uint8_t>& surface, std::vector<WallLayer>& layers);
 
 // The rest of the free surface after kernel_sums: every connected group of interior fluid must touch it (else its
 // sparsest particle is anchored at p = 0), and fluid particles with a free-surface neighbour get bit 2 ("near the
@@ -101,24 +107,15 @@ inline double correction_floor(const std::vector<std::uint8_t>& surface, bool hy
   return hydrostatic && (surface[i] & 1) ? kSurfaceCorrectionFloor : kCorrectionFloor;
 }
 
-// The wall a fluid particle touches, for config.thin_layers: the kernel-weighted mean of its Kind::Wall
-// neighbours' normals (unit; zero when it has none) and the thickness along it of the water column it is in: from
-// the wall's face (Δx/2 beyond the nearest wall particle's centre) to the top of the highest fluid particle in the
-// column over it, itself included (a film of k rows on a flat wall: kΔx).
-struct WallLayer {
-  Vec3 normal{};
-  double thickness = 0.0;
-  Vec3 to_top{};  // from particle i to the highest fluid particle (along the normal) in the column over it
-};
-WallLayer wall_layer(const Particles& p, const StepContext& c, std::size_t i);
 // A layer this many rows thick or less: its pressure (≤ ρ0 g 2Δx) is not resolved by the kernel, and its
 // particles are free-surface (Dirichlet) particles under config.thin_layers.
 inline constexpr double kThinLayerRows = 2.5;
 // The prescribed pressure of each free-surface fluid particle (others: c.surface_pressure) under config.thin_layers:
 // c.surface_pressure, plus in a thin layer the hydrostatic pressure ρ0 g·(x_i − x_top) under the top of its column,
 // so that the pressure differences in the film and to the water next to it are those of a resolved layer.
+// `layers`: kernel_sums' wall layers.
 void thin_layer_pressures(const Particles& p, const StepContext& c, const std::vector<std::uint8_t>& surface,
-                          std::vector<double>& value);
+                          std::span<const WallLayer> layers, std::vector<double>& value);
 
 // Bonet & Lok (1999) correction matrices L_i = bounded_inverse(M_i), for fluid particles with `select[i] & 1` (all
 // fluid when `select` is empty); identity elsewhere; `surface`: the free-surface flags (omitted_from_correction). Only the steps after the pressure solve use L: computed then,

@@ -12,6 +12,7 @@
 
 #include "inundate/simulation/isph/config.hpp"
 #include "inundate/simulation/isph/symmetric_matrix.hpp"
+#include "inundate/simulation/isph/wall_layer.hpp"
 #include "inundate/simulation/kernels.hpp"
 #include "inundate/simulation/neighbours.hpp"
 #include "inundate/simulation/particles.hpp"
@@ -93,6 +94,7 @@ class IsphSolver {
   std::vector<double> number_density_;
   std::vector<std::uint8_t> surface_;
   std::vector<double> surface_value_;  // hydrostatic_surface: the free-surface particles' prescribed pressure
+  std::vector<isph::WallLayer> wall_layers_;  // config.thin_layers (56 bytes a particle), else empty
   std::vector<Vec3> u_star_;
   std::vector<std::int32_t> unknown_;
   std::vector<double> solution_;
