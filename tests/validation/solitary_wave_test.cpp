@@ -5,8 +5,10 @@
 //  - runup: H/d = 0.044 (the largest non-breaking H/d of the laboratory runup data) on a 1:19.85 beach; the
 //    maximum runup R/d within 15% of Synolakis's (1987) measurement at that H/d, Δx = d/67, with solver.thin_layers
 //    (tests/data/synolakis1987_solitary_runup_lab.csv; tests/data/scenarios/solitary_runup_2d.yaml; about 30 min on
-//    one thread). Its still-water control runs the same beach without a wave. Resolution study and the history of
-//    this test (disabled until 2026-12-23: the tongue's clumps ran too far up the beach): README, "The shoreline".
+//    one thread). DISABLED (run it with --gtest_also_run_disabled_tests): at d/67 it passes (R/d 0.203, 11.7%), but
+//    the runup grows with the resolution, 0.130 at d/47.5, 0.203 at d/67, 0.226 at d/95 (2026-12-23), towards the
+//    inviscid runup law's 0.254 and away from the measurement: the agreement at d/67 is that of an unresolved
+//    tongue, not a validation (README, "The shoreline"). Its still-water control runs the same beach without a wave.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -143,7 +145,7 @@ constexpr double kRunupDepth = 0.38, kRunupHeightOverDepth = 0.044, kRunupCotBet
 // particles stand back from the bed by their clearance, so the seeded still water ends 0.69Δx·cot β = 0.078 m short
 // of the geometric shoreline (x = 8.303 m) and a one-particle runup tongue as far short of its true tip: measured
 // from the geometric shoreline, R/d would be 0.0103 lower. Printed both ways.
-TEST(SolitaryWave, RunupOnA1To19point85BeachAgainstSynolakis) {
+TEST(SolitaryWave, DISABLED_RunupOnA1To19point85BeachAgainstSynolakis) {
   const double d = kRunupDepth, cot_beta = kRunupCotBeta, shoreline = 0.76 + cot_beta * d;
   const auto out = fresh_dir("solitary_runup");
   const Timed run = run_timed(runup_scenario(kRunupHeightOverDepth * d), out);

@@ -8,7 +8,8 @@
 # The solver settings hold the still beach still and stop the runup tongue where it should stop (README, "The
 # shoreline"): the hydrostatic surface, the thin-layer films on the beach (thin_layers), a numerical viscosity
 # between fluid particles scaled as Δx^1.5 (1.5e-4 m²/s at Δx = 0.008 m), and the collisions of close pairs.
-# Used by tests/validation/solitary_wave_test.cpp (the runup and its still-water control).
+# Used by tests/validation/solitary_wave_test.cpp (the runup, disabled: it is not converged at this Δx, see there;
+# and its still-water control).
 # 68 662 particles, Δt = 5.4e-4 s, 25 859 steps to t = 14 s (about 30 min on one thread).
 name: solitary_runup_2d
 dimension: 2
