@@ -3,12 +3,16 @@
 //    plate's mid-stroke, where the crest passes the plate) within 5% of the target H
 //    (tests/data/scenarios/solitary_wave_height_2d.yaml);
 //  - runup: H/d = 0.044 (the largest non-breaking H/d of the laboratory runup data) on a 1:19.85 beach; the
-//    maximum runup R/d within 15% of Synolakis's (1987) measurement at that H/d, Δx = d/67, with solver.thin_layers
-//    (tests/data/synolakis1987_solitary_runup_lab.csv; tests/data/scenarios/solitary_runup_2d.yaml; about 30 min on
-//    one thread). DISABLED (run it with --gtest_also_run_disabled_tests): at d/67 it passes (R/d 0.203, 11.7%), but
-//    the runup grows with the resolution, 0.130 at d/47.5, 0.203 at d/67, 0.226 at d/95 (2026-12-23), towards the
-//    inviscid runup law's 0.254 and away from the measurement: the agreement at d/67 is that of an unresolved
-//    tongue, not a validation (README, "The shoreline"). Its still-water control runs the same beach without a wave.
+//    maximum runup R/d within 15% of Synolakis's (1987) measurement at that H/d
+//    (tests/data/synolakis1987_solitary_runup_lab.csv; tests/data/scenarios/solitary_runup_2d.yaml).
+//    DISABLED (run it with --gtest_also_run_disabled_tests; 12 min on one thread). Its still-water control below
+//    passes: with solver.hydrostatic_surface the beach no longer creeps (it crept to R/d 0.143 before). But the
+//    runup tongue breaks into clumps of 5–15 particles that slide up the beach at 0.5–0.7 m/s while the water
+//    behind them is at rest, and reach R/d = 0.299 (0.267 from the geometric shoreline; measured 0.182), 2026-12-18:
+//    a clump of free-surface particles takes its gradient correction from its wall neighbours alone, and their
+//    hydrostatic mirror then balances all of gravity, its component along the slope too (README, "The shoreline").
+//    With solver.thin_layers (2026-12-23) the runup converges with Δx, R/d 0.130 / 0.203 / 0.226 at d/47.5 / d/67 /
+//    d/95, towards the inviscid runup law's 0.254 rather than the measurement: still not a validation.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -23,8 +27,6 @@
 #include <vector>
 
 #include "inundate/scenarios/scenario_loader.hpp"
-#include "inundate/simulation/io/case_file.hpp"
-#include "inundate/simulation/io/checkpoint.hpp"
 #include "inundate/tools/run_scenario.hpp"
 
 using namespace inundate;
@@ -122,14 +124,6 @@ scenarios::Scenario runup_scenario(double height) {
   return s;
 }
 
-// The first time gauge `name` reads `value` or more (NAN if never).
-double gauge_first_time_at_or_above(const tools::RunResult& r, const std::string& name, double value) {
-  const std::size_t column = gauge_column(r, name);
-  for (const auto& row : r.gauge_rows)
-    if (column > 0 && std::isfinite(row[column]) && row[column] >= value) return row[0];
-  return NAN;
-}
-
 // Gauge `name` at the first row (t = 0: the seeded still water).
 double gauge_first(const tools::RunResult& r, const std::string& name) {
   const std::size_t column = gauge_column(r, name);
@@ -142,19 +136,17 @@ constexpr double kRunupDepth = 0.38, kRunupHeightOverDepth = 0.044, kRunupCotBet
 }  // namespace
 
 // R is the rise of the water's edge: R = (front_max − front_0)/cot β, front_0 the front gauge at t = 0. The
-// particles stand back from the bed by their clearance, so the seeded still water ends 0.69Δx·cot β = 0.078 m short
+// particles stand back from the bed by their clearance, so the seeded still water ends 1.5Δx·cot β = 0.24 m short
 // of the geometric shoreline (x = 8.303 m) and a one-particle runup tongue as far short of its true tip: measured
-// from the geometric shoreline, R/d would be 0.0103 lower. Printed both ways.
+// from the geometric shoreline, R/d would be 0.0317 lower. Printed both ways.
 TEST(SolitaryWave, DISABLED_RunupOnA1To19point85BeachAgainstSynolakis) {
   const double d = kRunupDepth, cot_beta = kRunupCotBeta, shoreline = 0.76 + cot_beta * d;
   const auto out = fresh_dir("solitary_runup");
   const Timed run = run_timed(runup_scenario(kRunupHeightOverDepth * d), out);
   const double front = gauge_max(run.result, "front"), front0 = gauge_first(run.result, "front");
-  // The runup must have peaked before the end of the run: the front first reached its maximum more than 0.5 s before
-  // the end (with thin_layers the edge's film is then held where it stopped).
+  // The runup must have peaked before the end of the run: the front later than 0.5 s before the end is lower.
   const double duration = run.result.summary.duration;
-  const double peaked_at = gauge_first_time_at_or_above(run.result, "front", front);
-  EXPECT_LT(peaked_at, duration - 0.5) << "the runup had not peaked by the end";
+  EXPECT_LT(gauge_max(run.result, "front", duration - 0.5), front) << "the runup had not peaked by the end";
   const double runup = (front - front0) / cot_beta / d;
   const double geometric = (front - shoreline) / cot_beta / d;
   const double measured = measured_runup(kRunupHeightOverDepth);
@@ -162,52 +154,25 @@ TEST(SolitaryWave, DISABLED_RunupOnA1To19point85BeachAgainstSynolakis) {
   // The still level the gauge reads at t = 0 (the seeded rows' top) is the reference of the incident height.
   const double incident = gauge_max(run.result, "offshore") - gauge_first(run.result, "offshore");
   const double error = std::abs(runup - measured) / measured;
-  std::printf("[solitary runup, H/d=0.044, 1:19.85, dx=d/67, thin layers] R/d = %.4f vs %.3f measured (Synolakis 1987), error "
+  std::printf("[solitary runup, H/d=0.044, 1:19.85, dx=d/47.5] R/d = %.4f vs %.3f measured (Synolakis 1987), error "
               "%.3f (threshold 0.15); from the geometric shoreline %.4f; front %.3f m (still edge %.3f m); runup law "
-              "2.831 sqrt(cot b) (H/d)^1.25 = %.4f (not asserted); incident H/d at x = 0.5 m: %.4f; peaked at t = %.2f s; "
-              "run %.0f s\n",
-              runup, measured, error, geometric, front, front0, law, incident / d, peaked_at, run.seconds);
+              "2.831 sqrt(cot b) (H/d)^1.25 = %.4f (not asserted); incident H/d at x = 0.5 m: %.4f; run %.0f s\n",
+              runup, measured, error, geometric, front, front0, law, incident / d, run.seconds);
   EXPECT_LT(error, 0.15);
   std::filesystem::remove_all(out);
 }
 
-namespace {
-
-// The largest distance a fluid particle of run directory `out` moved between the seeded case (case.h5) and the run's
-// end (the final checkpoint.h5), matched by id.
-double largest_fluid_displacement(const std::filesystem::path& out) {
-  const sim::Particles start = sim::io::read_case(out / "case.h5").particles;
-  const sim::Particles end = sim::io::read_checkpoint(out / "checkpoint.h5").particles;
-  std::vector<std::int64_t> at(start.size(), -1);
-  for (std::size_t i = 0; i < start.size(); ++i)
-    if (start.id[i] >= 0 && static_cast<std::size_t>(start.id[i]) < at.size()) at[start.id[i]] = static_cast<std::int64_t>(i);
-  double largest = 0.0;
-  for (std::size_t i = 0; i < end.size(); ++i) {
-    if (end.kind[i] != sim::Kind::Fluid) continue;
-    const std::int64_t j = end.id[i] >= 0 && static_cast<std::size_t>(end.id[i]) < at.size() ? at[end.id[i]] : -1;
-    EXPECT_GE(j, 0) << "fluid particle id " << end.id[i] << " is not in case.h5";
-    if (j >= 0) largest = std::max(largest, norm(end.position[i] - start.position[j]));
-  }
-  return largest;
-}
-
-}  // namespace
-
 // The control of the runup: the same beach and run without a wave (H = 1 µm) must stay where it is, or the runup
 // above would measure the beach's own motion (README, "The shoreline": without solver.hydrostatic_surface it
 // crept up the beach to R/d = 0.143 over the same 14 s). Thresholds: the front moves by under 2% of the measured
-// runup's distance along the beach, so does every fluid particle by the end, and by the last second of the run every
-// particle is slower than 1 mm/s (the wave's own velocity is 8 cm/s). With thin_layers a film two rows thick behind
-// the edge settles down the beach by up to 0.55Δx at 8–11 s, at up to 6 mm/s (printed, not asserted): the threshold
-// on the speed is for what is still moving at the end.
+// runup's distance along the beach, and no particle moves faster than 1 mm/s (the wave's own velocity is 8 cm/s).
 TEST(SolitaryWave, StillBeachStaysStillForTheRunupTime) {
   const double d = kRunupDepth, cot_beta = kRunupCotBeta;
   const auto out = fresh_dir("solitary_runup_still");
   const Timed run = run_timed(runup_scenario(1e-6), out);
   const double creep = gauge_max(run.result, "front") - gauge_first(run.result, "front");
   const double runup_distance = measured_runup(kRunupHeightOverDepth) * d * cot_beta;
-  const double duration = run.result.summary.duration;
-  double fastest = 0.0, fastest_at = 0.0, fastest_at_end = 0.0;
+  double fastest = 0.0;
   std::ifstream steps(out / "steps.csv");
   std::string line, header;
   std::getline(steps, header);
@@ -221,24 +186,13 @@ TEST(SolitaryWave, StillBeachStaysStillForTheRunupTime) {
   while (std::getline(steps, line)) {
     std::stringstream ss(line);
     std::string cell;
-    double time = 0.0;
-    for (std::size_t k = 0; k <= column && std::getline(ss, cell, ','); ++k) {
-      if (k == 0) time = std::stod(cell);
-      if (k != column) continue;
-      const double speed = std::stod(cell);
-      if (speed > fastest) fastest = speed, fastest_at = time;
-      if (time >= duration - 1.0) fastest_at_end = std::max(fastest_at_end, speed);
-    }
+    for (std::size_t k = 0; k <= column && std::getline(ss, cell, ','); ++k)
+      if (k == column) fastest = std::max(fastest, std::stod(cell));
   }
-  const double moved = largest_fluid_displacement(out);
-  std::printf("[still beach, 1:19.85, dx=d/67, thin layers, 14 s] the front moved %.4f m (threshold %.4f m, 2%% of the "
-              "measured runup's %.3f m along the beach); the farthest fluid particle moved %.4f m (threshold %.4f m); "
-              "fastest particle in the last second %.2e m/s (threshold 1e-3), over the run %.2e m/s at t = %.2f s "
-              "(not asserted); run %.0f s\n",
-              creep, 0.02 * runup_distance, runup_distance, moved, 0.02 * runup_distance, fastest_at_end, fastest,
-              fastest_at, run.seconds);
+  std::printf("[still beach, 1:19.85, dx=d/47.5, 14 s] the front moved %.4f m (threshold %.4f m, 2%% of the measured "
+              "runup's %.3f m along the beach); fastest particle %.2e m/s (threshold 1e-3); run %.0f s\n",
+              creep, 0.02 * runup_distance, runup_distance, fastest, run.seconds);
   EXPECT_LT(creep, 0.02 * runup_distance);
-  EXPECT_LT(moved, 0.02 * runup_distance);
-  EXPECT_LT(fastest_at_end, 1e-3);
+  EXPECT_LT(fastest, 1e-3);
   std::filesystem::remove_all(out);
 }

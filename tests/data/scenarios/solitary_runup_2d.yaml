@@ -2,24 +2,21 @@
 # Synolakis (1987) (tests/data/synolakis1987_solitary_runup_lab.csv: H/d = 0.044, R/d = 0.182, d = 37.97 cm).
 # Still depth d = 0.38 m; a Goring piston at x = 0; flat bed to the toe at x = 2d = 0.76 m, then the beach
 # y = (x − 0.76)/19.85 up to 1.4 d (x = 11.32 m); the still shoreline is at x = 0.76 + 19.85 d = 8.303 m.
-# dx = 0.0057 m = d/67 puts 2.9 particles in H (the seeded still level the gauges read is 0.3819 m). The runup is
-# the rise of the water's edge: R = (front_max − front_0)/19.85, `front` the leading edge of the water along x (the
-# seeded still water ends at 8.2251 m, 0.69Δx·19.85 short of the geometric shoreline).
-# The solver settings hold the still beach still and stop the runup tongue where it should stop (README, "The
-# shoreline"): the hydrostatic surface, the thin-layer films on the beach (thin_layers), a numerical viscosity
-# between fluid particles scaled as Δx^1.5 (1.5e-4 m²/s at Δx = 0.008 m), and the collisions of close pairs.
-# Used by tests/validation/solitary_wave_test.cpp (the runup, disabled: it is not converged at this Δx, see there;
-# and its still-water control).
-# 68 662 particles, Δt = 5.4e-4 s, 25 859 steps to t = 14 s (about 30 min on one thread).
+# dx = 0.008 m = d/47.5 puts 2.1 particles in H (47 rows of water are seeded: the still level the gauges read is
+# 0.376 m). The runup is the rise of the water's edge: R = (front_max − front_0)/19.85, `front` the leading edge
+# of the water along x (the seeded still water ends at 8.064 m, 1.5Δx·19.85 short of the geometric shoreline).
+# The solver settings hold the still beach still (README, "The shoreline"): the hydrostatic surface with a
+# numerical viscosity between fluid particles, and the collisions for the runup tongue.
+# Used by tests/validation/solitary_wave_test.cpp (the runup is disabled: see there; its still-water control runs).
+# 35 000 particles, Δt = 7.7e-4 s, 18 282 steps to t = 14 s (12 min on one thread).
 name: solitary_runup_2d
 dimension: 2
-dx: 0.0057
+dx: 0.008
 duration: 14.0
 solver:
   cfl: 0.2
   hydrostatic_surface: true
-  numerical_viscosity: 9.0e-5
-  thin_layers: true
+  numerical_viscosity: 1.5e-4
   collision_distance: 0.8
 outputs:
   snapshot_interval: 0
