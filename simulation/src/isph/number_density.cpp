@@ -1,6 +1,5 @@
 #include <atomic>
 #include <cmath>
-#include <limits>
 
 #include "steps.hpp"
 
@@ -37,9 +36,9 @@ std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<d
   const double lopsided = 0.25 * c.surface_asymmetry;
   std::int64_t count = 0;
   const bool thin_layers = c.config.hydrostatic_surface && c.config.thin_layers;
-  // thin_layers: each fluid particle's column thickness over the wall (infinite away from walls); a particle
-  // is in a thin layer when its column and every fluid neighbour's are thin, so that a film's edge next to a
-  // resolved column (a staircase wall's riser, the deeper water) stays in the pressure equation.
+  // thin_layers: each fluid particle's wall layer (its column over the wall); a particle is in a thin layer when
+  // its column and every fluid neighbour's are thin, so that a film's edge next to a resolved column (a staircase
+  // wall's riser, the deeper water) stays in the pressure equation.
   layers.clear();
   if (thin_layers) {
     layers.assign(p.size(), WallLayer{});
@@ -47,10 +46,7 @@ std::int64_t kernel_sums(const Particles& p, const StepContext& c, std::vector<d
     for (std::int64_t i = 0; i < N; ++i)
       if (p.kind[i] == Kind::Fluid) layers[i] = wall_layer(p, c, static_cast<std::size_t>(i));
   }
-  const double thin = kThinLayerRows * c.config.dx;
-  const auto thin_column = [&](std::size_t i) {  // no wall in the support: not in a layer
-    return norm(layers[i].normal) > 0.0 && layers[i].thickness <= thin;
-  };
+  const auto thin_column = [&](std::size_t i) { return thin_layer_column(layers[i], c.config.dx); };
   const auto in_thin_layer = [&](std::int64_t i) {
     if (!thin_column(static_cast<std::size_t>(i))) return false;
     for (const std::uint32_t j : c.list.row(i))
@@ -121,9 +117,8 @@ void thin_layer_pressures(const Particles& p, const StepContext& c, const std::v
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < N; ++i) {
     if (p.kind[i] != Kind::Fluid || !(surface[i] & 1)) continue;
-    const WallLayer& w = layers[i];
-    if (norm(w.normal) > 0.0 && w.thickness <= kThinLayerRows * c.config.dx)
-      value[i] += rho0 * std::max(0.0, -dot(c.config.gravity, w.to_top));
+    if (thin_layer_column(layers[i], c.config.dx))
+      value[i] += rho0 * std::max(0.0, -dot(c.config.gravity, layers[i].to_top));
   }
 }
 

@@ -110,6 +110,10 @@ inline double correction_floor(const std::vector<std::uint8_t>& surface, bool hy
 // A layer this many rows thick or less: its pressure (≤ ρ0 g 2Δx) is not resolved by the kernel, and its
 // particles are free-surface (Dirichlet) particles under config.thin_layers.
 inline constexpr double kThinLayerRows = 2.5;
+// Whether a particle's wall layer is thin (no wall in its support: not in a layer).
+inline bool thin_layer_column(const WallLayer& w, double dx) {
+  return norm(w.normal) > 0.0 && w.thickness <= kThinLayerRows * dx;
+}
 // The prescribed pressure of each free-surface fluid particle (others: c.surface_pressure) under config.thin_layers:
 // c.surface_pressure, plus in a thin layer the hydrostatic pressure ρ0 g·(x_i − x_top) under the top of its column,
 // so that the pressure differences in the film and to the water next to it are those of a resolved layer.
