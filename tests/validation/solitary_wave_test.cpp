@@ -5,9 +5,12 @@
 //  - runup: H/d = 0.0185 (NTHMP benchmark problem 4's non-breaking case; the laboratory breaks for H/d > 0.045) on a
 //    1:19.85 beach, Δx = d/67 with solver.thin_layers; the maximum runup R/d within 15% of Synolakis's (1987)
 //    measurement, the mean of the rows at H/d = 0.018 and 0.019 (tests/data/synolakis1987_solitary_runup_lab.csv;
-//    tests/data/scenarios/solitary_runup_2d.yaml; about 40 min on one thread). Its still-water control runs the same
-//    beach without a wave; a second control holds the default solver (no thin_layers) still at d/47.5.
-//    Resolution study, 2026-12-24: R/d 0.0571 / 0.0733 / see README at d/47.5 / d/67 / d/95 ("The shoreline").
+//    tests/data/scenarios/solitary_runup_2d.yaml; about 40 min on one thread). DISABLED with its still-water control
+//    (run them with --gtest_also_run_disabled_tests). Both pass at d/67 (fresh-clone CI, 2026-12-24: R/d 0.0733
+//    against 0.0757, 3.2%), but the runup is not converged there: R/d from the seeded edge is 0.0571 / 0.0733 / 0.088
+//    at d/47.5 / d/67 / d/95 (−25% / −3% / +16%), from the geometric shoreline 0.0255 / 0.0630 / 0.0775; both head
+//    for about the inviscid runup law's 0.086, 14% above the laboratory (README, "The shoreline"). A pass at one Δx
+//    that fails at the next finer one is not a validation. A control of the default solver (no thin_layers) runs.
 //  - DISABLED: the runup at H/d = 0.044, at the breaking limit. It converges with Δx (R/d 0.130 / 0.203 / 0.226 at
 //    d/47.5 / d/67 / d/95, 2026-12-23) towards the inviscid runup law's 0.254, 24% above the measured 0.182 at d/95:
 //    near breaking the laboratory runs up to 0.64–0.72 of the law, the model (no breaking, no bed friction) does not.
@@ -215,7 +218,7 @@ Fastest fastest_particle(const std::filesystem::path& out, double t_from) {
 
 }  // namespace
 
-TEST(SolitaryWave, RunupOnA1To19point85BeachAgainstSynolakis) {
+TEST(SolitaryWave, DISABLED_RunupOnA1To19point85BeachAgainstSynolakis) {
   const auto out = fresh_dir("solitary_runup");
   const Timed run = run_timed(test_scenario("solitary_runup_2d.yaml"), out);
   const Runup u = measure_runup(run.result);
@@ -258,7 +261,7 @@ TEST(SolitaryWave, DISABLED_RunupNearBreakingAgainstSynolakis) {
 // 1 mm/s. Not asserted, printed: the fastest particle over the whole run. With thin_layers the two-row film behind
 // the edge settles by about half a Δx at 8–11 s, at up to 6 mm/s (measured 2026-12-23), where the default solver's
 // control below stays under 1 mm/s throughout.
-TEST(SolitaryWave, StillBeachStaysStillForTheRunupTime) {
+TEST(SolitaryWave, DISABLED_StillBeachStaysStillForTheRunupTime) {
   const double d = kRunupDepth, cot_beta = kRunupCotBeta;
   const auto out = fresh_dir("solitary_runup_still");
   const Timed run = run_timed(test_scenario("solitary_runup_2d.yaml", {{"scene.piston.height", "1e-6"}}), out);
@@ -277,7 +280,8 @@ TEST(SolitaryWave, StillBeachStaysStillForTheRunupTime) {
 }
 
 // The same control with the default solver (no thin_layers) at Δx = d/47.5 over 14 s: with the hydrostatic surface
-// alone the still beach holds still to under 1 mm/s in every step (the city scenarios run this solver).
+// alone the still beach holds still to under 1 mm/s in every step. It runs in the suite (9 min) where the two above
+// are disabled: the beach's stillness with hydrostatic_surface is a result on its own (README, "The shoreline").
 TEST(SolitaryWave, StillBeachStaysStillWithoutThinLayers) {
   const double d = kRunupDepth, cot_beta = kRunupCotBeta;
   const auto out = fresh_dir("solitary_runup_still_default");
