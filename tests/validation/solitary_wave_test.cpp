@@ -9,8 +9,10 @@
 //    (run them with --gtest_also_run_disabled_tests). Both pass at d/67 (fresh-clone CI, 2026-12-24: R/d 0.0733
 //    against 0.0757, 3.2%), but the runup is not converged there: R/d from the seeded edge is 0.0571 / 0.0733 / 0.0970
 //    at d/47.5 / d/67 / d/95 (−25% / −3% / +28%), from the geometric shoreline 0.0255 / 0.0630 / 0.0865 (the inviscid
-//    runup law: 0.086); at d/95 the edge climbs in two stages (README, "The shoreline"). A pass at one Δx
-//    that fails at the next finer one is not a validation. A control of the default solver (no thin_layers) runs.
+//    runup law: 0.086); at d/95 the edge climbs in two stages (README, "The shoreline"). With bed friction
+//    (solver.wall_friction: log_law) it is 0.0604 / 0.0592 / 0.0794 (−20% / −22% / +5%), not converged either. A pass
+//    at one Δx that fails at the next finer one is not a validation. A control of the default solver (no thin_layers)
+//    runs.
 //  - DISABLED: the runup at H/d = 0.044, at the breaking limit. It converges with Δx (R/d 0.130 / 0.203 / 0.226 at
 //    d/47.5 / d/67 / d/95, 2026-12-23) towards the inviscid runup law's 0.254, 24% above the measured 0.182 at d/95:
 //    near breaking the laboratory runs up to 0.64–0.72 of the law, the model (no breaking, no bed friction) does not.
