@@ -23,7 +23,7 @@ if(VALIDATION_SOURCES)
   target_compile_definitions(validation_tests PRIVATE INUNDATE_TEST_DATA="${INUNDATE_TEST_DATA}"
     INUNDATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # COST: on a fresh build (no cost data yet) ctest starts the long validation runs first, the unit tests fill in.
-  gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 1800 COST 1000 DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 3600 COST 1000 DISCOVERY_TIMEOUT 60)
 endif()
 
 # City data through `inundate build`'s pipeline (seconds each): geometry checks and bad input.

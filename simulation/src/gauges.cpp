@@ -5,9 +5,40 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace inundate::sim {
 namespace {
+
+// The fluid particles of the largest body of water: the largest connected component of the graph whose edges
+// are the fluid pairs closer than `support` (union–find, the smaller index as root, so the same on any number
+// of threads). A front measured over it is the edge of the water body, not of spray or a few particles that
+// detached from the runup tongue and slide on up the beach ahead of it.
+std::vector<std::uint8_t> largest_water_body(const Particles& p, const NeighbourList& list, double support) {
+  const std::size_t n = p.size();
+  std::vector<std::uint32_t> root(n);
+  std::iota(root.begin(), root.end(), 0u);
+  auto find = [&](std::uint32_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    for (const std::uint32_t j : list.row(i)) {
+      if (j <= i || p.kind[j] != Kind::Fluid || !(norm(p.position[i] - p.position[j]) < support)) continue;
+      const std::uint32_t a = find(static_cast<std::uint32_t>(i)), b = find(j);
+      if (a != b) root[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::vector<std::uint32_t> size(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (p.kind[i] == Kind::Fluid) ++size[find(static_cast<std::uint32_t>(i))];
+  const auto best = static_cast<std::uint32_t>(std::max_element(size.begin(), size.end()) - size.begin());
+  std::vector<std::uint8_t> in_body(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    in_body[i] = p.kind[i] == Kind::Fluid && find(static_cast<std::uint32_t>(i)) == best;
+  return in_body;
+}
 
 // Σ over the particles closer than `support` to `at` of term(i, W(r)) (four components), in fixed blocks
 // (block_sums.hpp): the same bits on any number of threads.
@@ -80,15 +111,17 @@ std::vector<double> GaugeSampler::sample(const Particles& p, const NeighbourList
     }
     return std::isfinite(top) ? top + 0.5 * dx_ : nan;
   };
+  std::vector<std::uint8_t> body;  // the largest water body, found at the first front gauge
   for (std::size_t g = 0; g < gauges_.size(); ++g) {
     const GaugeDefinition& def = gauges_[g];
     out.push_back(nan);
     switch (def.kind) {
       case GaugeKind::Front: {
+        if (body.empty()) body = largest_water_body(p, list, support);
         double best = -std::numeric_limits<double>::infinity();
 #pragma omp parallel for schedule(static) reduction(max : best)
         for (std::int64_t i = 0; i < N; ++i)
-          if (connected[i]) best = std::max(best, def.direction * (p.position[i][def.axis] - def.position[def.axis]));
+          if (connected[i] && body[i]) best = std::max(best, def.direction * (p.position[i][def.axis] - def.position[def.axis]));
         if (std::isfinite(best)) out.back() = best + 0.5 * dx_;
         break;
       }

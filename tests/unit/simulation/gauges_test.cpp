@@ -60,3 +60,22 @@ TEST(Gauges, VelocityColumnsIn2D) {
   const GaugeSampler sampler({{"u", GaugeKind::Velocity, {0, 0, 0}}}, kernel, 0.1);
   EXPECT_EQ(sampler.column_names(2), (std::vector<std::string>{"u.u", "u.v"}));
 }
+
+// The front is the edge of the largest body of water: a pair of particles that slid on ahead of it (each the
+// other's neighbour, so each with a fluid neighbour, and a third beside them: two neighbours each) is not the
+// water's edge; joined to the body by a chain of neighbours, it is.
+TEST(Gauges, FrontIsTheEdgeOfTheLargestWaterBody) {
+  const double dx = 0.1;
+  const Kernel kernel(KernelType::WendlandC2, 1.3 * dx, 3);
+  Particles p = water_block(dx, 0.3, {0.0, 0.0, 0.0});  // x up to 1.95 (centres)
+  for (const Vec3& at : {Vec3{3.0, 1.0, 0.05}, Vec3{3.1, 1.0, 0.05}, Vec3{3.05, 1.05, 0.05}}) p.add(at, Kind::Fluid);
+  auto front = [&](const Particles& q) {
+    NeighbourList list;
+    build_neighbour_list(q.position, build_cell_grid(q.position, kernel.support(), 3), kernel.support(), 3, list);
+    const GaugeSampler sampler({{"front", GaugeKind::Front, {0, 0, 0}, 0, 1.0}}, kernel, dx);
+    return sampler.sample(q, list).at(0);
+  };
+  EXPECT_NEAR(front(p), 1.95 + 0.5 * dx, 1e-12);
+  for (double x = 2.05; x < 3.0; x += dx) p.add({x, 1.0, 0.05}, Kind::Fluid);  // a one-particle-wide film to the pair
+  EXPECT_NEAR(front(p), 3.1 + 0.5 * dx, 1e-12);
+}

@@ -32,8 +32,10 @@ class GaugeSampler {
   std::vector<std::string> column_names(int dimension) const;
 
   // One value per column (NaN where it has nothing to measure, e.g. no water at a water-level gauge).
-  //  front: max over "connected" fluid particles of direction·(x_i − origin)[axis], plus Δx/2; a particle is
-  //    connected when it has at least two fluid neighbours, which ignores isolated splash particles;
+  //  front: max over the "connected" fluid particles of the largest body of water of direction·(x_i − origin)[axis],
+  //    plus Δx/2; a particle is connected when it has at least two fluid neighbours, which ignores isolated splash
+  //    particles, and the body is the largest set of fluid particles linked by pairs closer than the kernel's
+  //    support, which ignores a few particles that detached together (spray, a droplet sliding up a beach);
   //  water_level: highest connected fluid particle within h (horizontally) of the gauge, plus Δx/2;
   //  pressure: Shepard average Σ p_j W_j / Σ W_j over fluid and wall particles around the point;
   //  depth: the water level as above minus `bed`; 0 where the column is dry;
