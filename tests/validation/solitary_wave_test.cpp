@@ -12,7 +12,9 @@
 //    runup law: 0.086); at d/95 the edge climbs in two stages (README, "The shoreline"). With bed friction
 //    (solver.wall_friction: log_law) it is 0.0604 / 0.0592 / 0.0794 (−20% / −22% / +5%), not converged either. A pass
 //    at one Δx that fails at the next finer one is not a validation. A control of the default solver (no thin_layers)
-//    runs.
+//    runs. These figures are from the front gauge before 2026-12-24 (the edge of any water with two fluid
+//    neighbours); by the edge of the largest body of water, which the test now measures, the d/67 runs' snapshots
+//    read 0.063 without friction and 0.054 with it: the tongue's tip breaks off pieces ahead of the body.
 //  - the runup at H/d = 0.044, the laboratory's largest non-breaking height (it breaks for H/d > 0.045), with bed
 //    friction (solver.wall_friction: log_law), Δx = d/67, 13 s (about 35 min on one thread): within 15% of the
 //    measured 0.182. Without friction it converges with Δx (R/d 0.130 / 0.203 / 0.226 at d/47.5 / d/67 / d/95,
