@@ -6,8 +6,8 @@
 //    1:19.85 beach, Δx = d/67 with solver.thin_layers; the maximum runup R/d within 15% of Synolakis's (1987)
 //    measurement, the mean of the rows at H/d = 0.018 and 0.019 (tests/data/synolakis1987_solitary_runup_lab.csv;
 //    tests/data/scenarios/solitary_runup_2d.yaml; about 40 min on one thread). DISABLED with its still-water control
-//    (run them with --gtest_also_run_disabled_tests). Both pass at d/67 (fresh-clone CI, 2026-12-24: R/d 0.0733
-//    against 0.0757, 3.2%), but the runup is not converged there: R/d from the seeded edge is 0.0571 / 0.0733 / 0.0970
+//    (run them with --gtest_also_run_disabled_tests). Both passed at d/67 with the front gauge before 2026-12-24
+//    (fresh-clone CI: R/d 0.0733 against 0.0757, 3.2%), but the runup is not converged there: R/d from the seeded edge is 0.0571 / 0.0733 / 0.0970
 //    at d/47.5 / d/67 / d/95 (−25% / −3% / +28%), from the geometric shoreline 0.0255 / 0.0630 / 0.0865 (the inviscid
 //    runup law: 0.086); at d/95 the edge climbs in two stages (README, "The shoreline"). With bed friction
 //    (solver.wall_friction: log_law) it is 0.0604 / 0.0592 / 0.0794 (−20% / −22% / +5%), not converged either. A pass

@@ -10,8 +10,8 @@
 # shoreline"): the hydrostatic surface, the thin-layer films on the beach (thin_layers), a numerical viscosity
 # between fluid particles scaled as Δx^1.5 (1.5e-4 m²/s at Δx = 0.008 m), and the collisions of close pairs.
 # Used by tests/validation/solitary_wave_test.cpp: the runup and its still-water control (H = 1 µm), both disabled (the
-# runup is 3% under the measurement here, 28% over it at d/95; with solver.wall_friction: log_law 22% under here, 5%
-# over at d/95), the runup at H/d = 0.044 with bed friction (runs) and the control
+# runup, by the front gauge before 2026-12-24, is 3% under the measurement here, 28% over it at d/95; with
+# solver.wall_friction: log_law 22% under here, 5% over at d/95), the runup at H/d = 0.044 with bed friction (runs) and the control
 # without thin_layers at d/47.5 (runs), the last three through overrides of this file.
 # 68 662 particles, Δt = 5.4e-4 s, 29 553 steps to t = 16 s (about 40 min on one thread).
 name: solitary_runup_2d
